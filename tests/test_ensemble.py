@@ -56,12 +56,33 @@ def test_batched_realisations_equal_one_at_a_time(make_vehicle, contact):
     assert len(set(np.round(peaks, 12))) == len(profs)  # the realisations really differ
 
 
-def test_ensemble_refuses_unilateral_contact():
-    system = CoupledSystem(yang_beam(), [sprung_mass(MV, KV, 0.0, speed=YANG_SPEED)],
-                           ContactModel("point", unilateral=True), settings=SolverSettings(dt=1e-3))
-    z = np.zeros((system.nt, system.J, 2))
-    with pytest.raises(ValueError, match="unilateral"):
-        system.integrate_ensemble(z, z)
+def test_unilateral_ensemble_falls_back_to_one_at_a_time_with_a_message():
+    """Unilateral contact: the batch does not apply; the fallback must equal separate
+    simulations, and realisations that never lift off must equal the bilateral batch."""
+    profs = profiles(4)
+    settings = SolverSettings(dt=1e-3, modes=8)
+    contact = ContactModel("point", unilateral=True)
+    vehicle = lambda: sprung_mass(MV, KV, 1100.0, speed=YANG_SPEED)
+    system = CoupledSystem(yang_beam(), [vehicle()], contact, settings=settings)
+    shape = (system.nt, system.J, len(profs))
+    r_mean, r_slope = np.empty(shape), np.empty(shape)
+    r_mean[:, 0], r_slope[:, 0] = ensemble_patch_means(profs, system.xt[:, 0], 0.0, method="direct")
+    with pytest.warns(RuntimeWarning, match="one at a time"):
+        ens = system.integrate_ensemble(r_mean, r_slope)
+    assert ens.path == "one at a time"
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)
+        single = [simulate(yang_beam(), [vehicle()], contact, road=SameRoad(p), settings=settings) for p in profs]
+    np.testing.assert_allclose(ens.peak_deflection[0], [r.deflection[:, 0].max() for r in single], rtol=1e-9)
+    np.testing.assert_allclose(ens.min_contact_force[0], [r.contact_force[:, 0].min() for r in single],
+                               rtol=1e-9)
+    lifted = ens.min_contact_force[0] <= 0.0
+    assert lifted.any() and not lifted.all()  # the poor road lifts some tyres off, not all
+    bilateral = CoupledSystem(yang_beam(), [vehicle()], ContactModel("point"), settings=settings)
+    batch = bilateral.integrate_ensemble(r_mean, r_slope)
+    assert batch.path == "batched"
+    np.testing.assert_allclose(ens.peak_deflection[0, ~lifted], batch.peak_deflection[0, ~lifted], rtol=1e-10)
+    assert np.all(batch.min_contact_force[0, lifted] < 0.0)  # the bonded tyre pulls where the other lifts
 
 
 # ------------------------------------------------------------ case-level ensembles

@@ -540,15 +540,39 @@ class CoupledSystem:
         the road input, so every road shares the time-varying matrices and each step's
         effective inverse serves all right-hand sides. Statistics are streamed (peak
         deflection and its time, peak |acceleration|, minimum contact force per
-        realisation); no time histories are kept. Not for unilateral contact (the
-        contact set would differ between roads): use :meth:`integrate` per road."""
+        realisation); no time histories are kept.
+
+        With unilateral contact the contact set, hence the matrices, differ between
+        roads, so the batch does not apply: the roads are then integrated one at a time
+        (:meth:`integrate`, the reference path) with a :class:`RuntimeWarning` saying
+        so, and the same statistics are returned (``path == "one at a time"``)."""
         with single_threaded_blas():
+            if any(c.unilateral for c in self.tyres.contact):
+                warnings.warn(f"unilateral contact: the {r_mean.shape[2]} road realisations are integrated "
+                              "one at a time (the contact set depends on the road, so one effective matrix "
+                              "per step cannot serve them all)", RuntimeWarning, stacklevel=2)
+                return self._ensemble_one_at_a_time(r_mean, r_slope)
             return self._integrate_ensemble(r_mean, r_slope)
 
+    def _ensemble_one_at_a_time(self, r_mean: np.ndarray, r_slope: np.ndarray) -> "EnsembleResult":
+        """The statistics of :meth:`_integrate_ensemble` from one :meth:`integrate` per road."""
+        R, nout, J = r_mean.shape[2], len(self.outputs), self.J
+        peak, t_peak, peak_acc = np.empty((nout, R)), np.empty((nout, R)), np.empty((nout, R))
+        min_force, static = np.full((J, R), np.inf), np.zeros(nout)
+        for r in range(R):
+            res = self._integrate(np.ascontiguousarray(r_mean[:, :, r]), np.ascontiguousarray(r_slope[:, :, r]))
+            k = np.argmax(res.deflection, axis=0)
+            peak[:, r] = res.deflection[k, np.arange(nout)]
+            t_peak[:, r] = self.t[k]
+            peak_acc[:, r] = np.abs(res.acceleration).max(axis=0)
+            if J:
+                min_force[:, r] = res.contact_force.min(axis=0)
+            static = res.static_deflection.max(axis=0)  # road-independent
+        return EnsembleResult(output_names=[o.name for o in self.outputs], tyre_names=list(self.tyres.names),
+                              peak_deflection=peak, time_of_peak=t_peak, peak_acceleration=peak_acc,
+                              min_contact_force=min_force, peak_static_deflection=static, path="one at a time")
+
     def _integrate_ensemble(self, r_mean: np.ndarray, r_slope: np.ndarray) -> "EnsembleResult":
-        if any(c.unilateral for c in self.tyres.contact):
-            raise ValueError("integrate_ensemble: unilateral contact makes the system depend on the road; "
-                             "integrate each road separately")
         nt, nz, nb, J = self.nt, self.nz, self.nb, self.J
         R_given = r_mean.shape[2]
         # pad to a whole number of ENSEMBLE_BLOCK columns: every realisation then goes
@@ -627,6 +651,7 @@ class EnsembleResult:
     peak_acceleration: np.ndarray  # m/s²
     min_contact_force: np.ndarray  # N
     peak_static_deflection: np.ndarray  # (nout,) m, shared by all realisations
+    path: str = "batched"  # or "one at a time" (unilateral contact: the reference path per road)
 
     @property
     def dynamic_amplification(self) -> np.ndarray:
