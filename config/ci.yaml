@@ -24,13 +24,14 @@ paper:
   luping_road:
     dx: 0.2                   # m (full: 0.05)
 
-# Roughness ensembles (keys of config/config.yaml `ensembles:`): two chunks per case, one
-# reading, one roughness class, one Luping speed on a coarse step.
+# Roughness ensembles (keys of config/config.yaml `ensembles:`): two chunks per case, both
+# readings with their tyre sweeps on the Poor road only (the claims table then takes Poor
+# from the ensembles and Good/Average from the paper runs), one Luping speed, coarse step.
 ensembles:
   realisations: 16            # (full: 200)
   chunk: 8                    # (full: 100)
   yang:
-    readings: [A]             # (full: A, B)
+    readings: [A, B]          # (full: A, B)
     roughness: [poor]         # (full: good, average, poor)
   luping:
     speeds_kmh: [40]          # (full: 20, 40, 60, 80)

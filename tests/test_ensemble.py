@@ -2,6 +2,7 @@
 import warnings
 
 import numpy as np
+import pandas as pd
 import pytest
 
 from bridgevib.contact import ContactModel
@@ -156,3 +157,65 @@ def test_chunked_run_resumes_without_recomputing(tmp_path, monkeypatch):
     pd_testing.assert_frame_equal(first, again)
     with pytest.raises(ValueError, match="seed list changed"):
         ensemble.run_chunked(case, range(10, 16), tmp_path, chunk=4, log=lambda m: None)
+
+
+# ------------------------------------------------------------ tyre-sweep ensembles
+PAPER_CFG = {"yang": {"speed_kmh": 100.0, "dt": 0.001, "modes": 10, "elements": 20, "patch_width": 0.235},
+             "roughness": {"standard": "paper", "n1": 0.011, "n2": 2.83, "terms": 500},
+             "tyre_sweep": {"patch_length": 0.116, "stiffness_factors": [0.2, 1.0, 2.0],
+                            "damping_factors": [0.2, 1.0, 2.0]}}
+
+
+def _tyre_matrices(vehicle):
+    """Tyre stiffness/damping and the vehicle matrices, for comparing two routes."""
+    t = vehicle.tyres[0]
+    return vehicle.M, vehicle.C, vehicle.K, t.stiffness, t.damping
+
+
+@pytest.mark.parametrize("reading", ["A", "B"])
+def test_tyre_sweep_cases_build_the_vehicles_of_the_paper_runs(reading):
+    """The ensembles' sweep cases (case-file route) must give the same vehicle as the
+    paper runs' bridgevib.experiments.yang_vehicle (Python route), factor by factor."""
+    from bridgevib.case import case_from_dict
+    from bridgevib.ensemble import ensemble_cases, tyre_sweep_members
+    from bridgevib.experiments import yang_vehicle
+
+    ens = {"yang": {"readings": [reading], "roughness": ["poor"], "patch_length": 0.116}, "luping": {"enabled": False}}
+    cases = ensemble_cases(ens, PAPER_CFG)
+    members = tyre_sweep_members(cases)
+    assert set(members) == {(reading, "poor", "stiffness"), (reading, "poor", "damping")}
+    for (_, _, parameter), by_factor in members.items():
+        assert sorted(by_factor) == [0.2, 1.0, 2.0]
+        assert by_factor[1.0] == f"yang_{reading}_patch_poor"  # the unscaled patch case, not run twice
+        for factor, name in by_factor.items():
+            kw = {f"{parameter}_factor": factor}
+            got = _tyre_matrices(case_from_dict(cases[name]["case"]).vehicles[0])
+            want = _tyre_matrices(yang_vehicle(reading, speed=100.0 / 3.6, **kw))
+            for a, b in zip(got, want):
+                np.testing.assert_allclose(a, b, rtol=1e-14)
+    # a different sweep patch: factor 1 gets its own case
+    other = {**PAPER_CFG, "tyre_sweep": {**PAPER_CFG["tyre_sweep"], "patch_length": 0.2}}
+    assert f"yang_{reading}_poor_tyre1" in ensemble_cases(ens, other)
+
+
+def test_tyre_sweep_tables_pair_the_same_roads():
+    from bridgevib.ensemble import ensemble_cases, tyre_sweep_tables
+
+    ens = {"yang": {"readings": ["A"], "roughness": ["good"]}, "luping": {"enabled": False}}
+    specs = ensemble_cases(ens, PAPER_CFG)
+    rng = np.random.default_rng(1)
+    seeds = np.arange(10, 18)
+    real = {n: pd.DataFrame({"seed": seeds, "midspan.peak_deflection": 1e-3 * (1 + rng.random(seeds.size)),
+                             "midspan.dynamic_amplification": 1 + rng.random(seeds.size)}) for n in specs}
+    peaks, changes, summary = tyre_sweep_tables(real, specs)
+    k_lo, k_hi = real["yang_A_good_k0.2"], real["yang_A_good_k2"]
+    row = changes[changes["parameter"] == "stiffness"]
+    np.testing.assert_array_equal(row["seed"], seeds)
+    np.testing.assert_allclose(row["change_percent"], 100 * (k_hi["midspan.peak_deflection"].to_numpy()
+                                                             / k_lo["midspan.peak_deflection"].to_numpy() - 1))
+    s = summary.set_index("parameter").loc["stiffness"]
+    assert s["n"] == 8 and s["share_positive"] == np.mean(row["change_percent"] > 0)
+    assert len(peaks) == 2 * 3 * seeds.size  # two parameters x three factors x seeds
+    real["yang_A_good_c2"] = real["yang_A_good_c2"].assign(seed=seeds + 1)
+    with pytest.raises(ValueError, match="same seeds"):
+        tyre_sweep_tables(real, specs)

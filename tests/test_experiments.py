@@ -302,3 +302,43 @@ def test_summary_figures_axes(tmp_path):
     # the left and right tracks are different realisations with the class's variance
     left, right = (prof[prof.track == k].elevation.to_numpy() for k in ("left", "right"))
     assert not np.allclose(left, right)
+
+
+def _ensemble_tables(rng, n=200):
+    """Ensemble tables for reading A: patch vs point centred on zero (claim 3 must fail
+    although the 20 synthetic paper seeds satisfy it), stiffness change +40 % at Poor
+    (outside the paper's +12.67 %: claim 4 must fail)."""
+    paired, tyre = [], []
+    for level in ("good", "average", "poor"):
+        paired.append(pd.DataFrame({"family": "yang", "group": "reading A", "roughness": level,
+                                    "patch_length": 0.116, "seed": np.arange(n),
+                                    "diff_percent": 0.5 * rng.standard_normal(n)}))
+        tyre.append(pd.DataFrame({"reading": "A", "roughness": level, "seed": np.arange(n), "parameter": "stiffness",
+                                  "factor_low": 0.2, "factor_high": 2.0, "peak_low": 1.0, "peak_high": 1.4,
+                                  "change_percent": 40.0 + rng.standard_normal(n)}))
+    return pd.concat(paired, ignore_index=True), pd.concat(tyre, ignore_index=True)
+
+
+def test_claims_take_rough_road_verdicts_from_the_ensembles():
+    rng = np.random.default_rng(0)
+    fig5, tyre = synthetic_fig5(rng), synthetic_tyre(rng)
+    paired, ens_tyre = _ensemble_tables(rng)
+    levels = ["smooth", "good", "average", "poor"]
+    before = verdicts(claims.build_claims(fig5, tyre, levels=levels))
+    assert before[(3, "A")] == claims.HOLDS and before[(4, "A")] == claims.HOLDS
+    table = claims.build_claims(fig5, tyre, levels=levels, ensemble_paired=paired, ensemble_tyre=ens_tyre)
+    v = verdicts(table)
+    assert v[(3, "A")] == claims.FAILS and v[(4, "A")] == claims.FAILS
+    assert v[(3, "B")] == before[(3, "B")]  # no ensemble for reading B: the paper runs decide
+    row = table[(table.claim == 3) & (table.reading == "A")].iloc[0]
+    assert "good, average, poor: roughness ensembles, 200 realisations" in row["basis"]
+    assert "Wilcoxon p" in row["reproduction"] and "95 % CI" in row["reproduction"]
+    row4 = table[(table.claim == 4) & (table.reading == "A")].iloc[0]
+    assert "smooth road: the deterministic paper run" in row4["basis"] and "paper +12.67 % at poor outside" \
+        in row4["basis"]
+    # an ensemble of the Poor road only: that level from the ensemble, the others from the paper runs
+    part = claims.build_claims(fig5, tyre, levels=levels, ensemble_paired=paired[paired.roughness == "poor"])
+    basis = part[(part.claim == 3) & (part.reading == "A")].iloc[0]["basis"]
+    assert "poor: roughness ensembles" in basis and "good, average: the paper runs, 20 seeds" in basis
+    with pytest.raises(ValueError, match="patch_length"):
+        claims.build_claims(fig5, tyre, ensemble_paired=paired.drop(columns="patch_length"))

@@ -24,10 +24,10 @@ from bridgevib.regression import collect, compare, copy_project, read_reference,
 PROJECT = Path(__file__).resolve().parents[1]
 REGRESSION = PROJECT / "tests" / "regression"
 CI_CONFIG = "config/ci.yaml"
-#: CI budget for the small configuration on 2 cores (issue 4: under 3 minutes). The
-#: assertion allows for a machine shared with other jobs; the measured time is printed.
+#: CI budget for the small configuration on 2 cores (issue 4: under 3 minutes). Not a
+#: timed test (speed is for benchmarks/): the measured time is printed, with a warning
+#: above the target.
 CI_TARGET_SECONDS = 180.0
-CI_LIMIT_SECONDS = 360.0
 SNAKEMAKE = str(Path(sys.executable).with_name("snakemake"))
 
 
@@ -64,7 +64,6 @@ def test_ci_configuration_runs_end_to_end(ci_run):
     if seconds > CI_TARGET_SECONDS:
         print(f"warning: the CI configuration took {seconds:.0f} s (> {CI_TARGET_SECONDS:.0f} s target); "
               "a loaded machine, or config/ci.yaml needs trimming")
-    assert seconds < CI_LIMIT_SECONDS
 
 
 def test_regression_numbers(ci_run):

@@ -8,12 +8,19 @@ Inputs are the pipeline's tidy tables (see :mod:`bridgevib.experiments`):
 * ``tyre_peaks`` – the same for the Fig. 6/7 sweeps (``stiffness_factor``,
   ``damping_factor``);
 * ``frequencies`` – the model-updating frequency table (Table 2): a column of measured
-  and one of reconstructed (updated-model) frequencies, or None.
+  and one of reconstructed (updated-model) frequencies, or None;
+* ``ensemble_paired`` / ``ensemble_tyre`` (optional) – the roughness ensembles' paired
+  patch − point differences (``results/ensembles/paired_realisations.csv``) and tyre-sweep
+  changes (``results/ensembles/tyre_sweeps/changes.csv``). Where given, the rough-road
+  parts of claims 3–5 are judged on them (hundreds of realisations, Figs. E2–E3) instead
+  of the paper runs' few seeds; the smooth road is deterministic and stays with the
+  paper runs.
 
 Verdicts are ``holds``, ``does not hold`` or ``cannot be checked``; the thresholds
 (:data:`DEFAULT_THRESHOLDS`, overridable) are printed with the table. A rough-road claim
-counts only if it holds across realisations (share ``seed_fraction`` of the seeds).
-Nothing here is tuned to agree with the paper.
+counts only if it holds across realisations (share ``seed_fraction`` of the seeds); each
+rough level is reported with a bootstrap 95 % confidence interval of the mean and a
+Wilcoxon signed-rank p-value of a zero median. Nothing here is tuned to agree with the paper.
 """
 from __future__ import annotations
 
@@ -22,6 +29,7 @@ from collections.abc import Mapping, Sequence
 import numpy as np
 import pandas as pd
 
+from .ensemble import describe
 from .experiments import SMOOTH, patch_point_differences, spread, tyre_changes
 
 HOLDS, FAILS, UNCHECKABLE = "holds", "does not hold", "cannot be checked"
@@ -72,8 +80,72 @@ PAPER_FREQ_ERRORS = (-0.464, 1.834, 2.527)
 def _fmt_spread(s: Mapping, unit: str = " %") -> str:
     if int(s["n"]) <= 1:
         return f"{s['mean']:+.3g}{unit}"
-    return (f"{s['mean']:+.3g}{unit} ± {s['std']:.2g} (5–95 %: {s['p05']:+.3g} … {s['p95']:+.3g}; "
-            f"n = {int(s['n'])})")
+    text = f"{s['mean']:+.3g}{unit}"
+    if "mean_lo" in s and pd.notna(s["mean_lo"]):
+        text += f" [95 % CI {s['mean_lo']:+.3g} … {s['mean_hi']:+.3g}]"
+    text += f" ± {s['std']:.2g} (5–95 %: {s['p05']:+.3g} … {s['p95']:+.3g}; n = {int(s['n'])}"
+    if "wilcoxon_p" in s and pd.notna(s["wilcoxon_p"]):
+        text += f"; Wilcoxon p = {s['wilcoxon_p']:.2g}"
+    return text + ")"
+
+
+def level_stats(df: pd.DataFrame, value: str, by: Sequence[str] = ("roughness",)) -> pd.DataFrame:
+    """:func:`bridgevib.experiments.spread` of ``value`` within groups ``by``, plus a
+    bootstrap 95 % CI of the mean (``mean_lo``, ``mean_hi``, seeded) and the two-sided
+    Wilcoxon signed-rank p-value of a zero median (``wilcoxon_p``; NaN below 6 values)."""
+    from scipy.stats import wilcoxon
+
+    base = spread(df, value, by)
+    extra = []
+    for _, g in df.groupby(list(by), sort=False):
+        v = g[value].to_numpy(float)
+        lo = hi = p = np.nan
+        if v.size > 1:
+            lo, hi = describe(v)["mean_ci"]
+        if v.size >= 6 and np.any(v != 0):
+            p = float(wilcoxon(v).pvalue)
+        extra.append({"mean_lo": lo, "mean_hi": hi, "wilcoxon_p": p})
+    return pd.concat([base, pd.DataFrame(extra)], axis=1)
+
+
+def ensemble_patch_differences(paired: pd.DataFrame) -> pd.DataFrame:
+    """The Yang rows of the ensembles' paired table (``paired_realisations.csv``) in the
+    form of :func:`bridgevib.experiments.patch_point_differences`: ``reading,
+    roughness, seed, patch_length, diff_percent``."""
+    missing = {"family", "group", "roughness", "seed", "patch_length", "diff_percent"} - set(paired.columns)
+    if missing:
+        raise ValueError(f"the ensembles' paired table lacks columns {sorted(missing)} (found "
+                         f"{list(paired.columns)}): rerun the ensemble_compare rule")
+    d = paired[paired["family"] == "yang"]
+    out = pd.DataFrame({"reading": d["group"].str.removeprefix("reading ").to_numpy(),
+                        "roughness": d["roughness"].to_numpy(), "seed": d["seed"].to_numpy(),
+                        "patch_length": d["patch_length"].to_numpy(float),
+                        "diff_percent": d["diff_percent"].to_numpy(float)})
+    return out
+
+
+def _source(rough: pd.DataFrame, ensemble: pd.DataFrame | None, reading: str, levels: Sequence[str]
+            ) -> tuple[pd.DataFrame, str]:
+    """The rough-level rows of ``reading``, level by level from the ensemble where it has
+    that level for this reading, else from the paper runs; and a note saying which."""
+    mine = rough[rough["reading"] == reading]
+    e = ensemble[ensemble["reading"] == reading] if ensemble is not None and len(ensemble) else mine.iloc[0:0]
+    have_e, have_p = set(e["roughness"]), set(mine["roughness"])
+    order = [lv for lv in levels if lv != SMOOTH and lv in have_e | have_p]
+    from_e = [lv for lv in order if lv in have_e]
+    from_p = [lv for lv in order if lv not in have_e]
+    parts = [e[e["roughness"].isin(from_e)], mine[mine["roughness"].isin(from_p)]]
+    frame = pd.concat([x for x in parts if len(x)], ignore_index=True) if any(len(x) for x in parts) else mine
+    notes = []
+    if from_e:
+        n = e[e["roughness"].isin(from_e)].groupby("roughness")["seed"].nunique()
+        notes.append(f"{', '.join(from_e)}: roughness ensembles, {int(n.min())} realisations per level "
+                     "(results/ensembles, Figs. E2–E3)")
+    if from_p:
+        n = mine[mine["roughness"].isin(from_p)].groupby("roughness")["seed"].nunique()
+        notes.append(f"{', '.join(from_p)}: the paper runs, {int(n.min())} seeds per level"
+                     + (" (not in the ensembles)" if ensemble is not None else ""))
+    return frame, "rough roads — " + "; ".join(notes) if notes else "no rough road"
 
 
 def _row(claim: int, reading: str, reproduction: str, verdict: str, basis: str) -> dict:
@@ -128,34 +200,54 @@ def claim2(fig5_peaks: pd.DataFrame, th: Mapping) -> list[dict]:
     return rows
 
 
-def claim3(fig5_peaks: pd.DataFrame, th: Mapping, levels: Sequence[str] | None = None) -> list[dict]:
+def claim3(fig5_peaks: pd.DataFrame, th: Mapping, levels: Sequence[str] | None = None,
+           ensemble: pd.DataFrame | None = None) -> list[dict]:
+    """Claim 3 per reading, judged at each rough level on its longest patch.
+    ``ensemble``: :func:`ensemble_patch_differences` of the roughness ensembles; a level
+    the ensembles hold is judged on them, the others on the paper runs at the ensembles'
+    patch length where they have it (else their longest)."""
     d = _diffs(fig5_peaks)
     d = d[d["roughness"] != SMOOTH]
     rows = []
-    for reading in dict.fromkeys(fig5_peaks["reading"]):
-        r = d[d["reading"] == reading]
+    readings = list(dict.fromkeys(list(fig5_peaks["reading"]) + (list(ensemble["reading"])
+                                                                 if ensemble is not None else [])))
+    for reading in readings:
+        r, source = _source(d, ensemble, reading, levels or list(dict.fromkeys(d["roughness"])))
         lv = _levels(r, levels)
         if r.empty or not lv:
-            rows.append(_row(3, reading, "no rough-road runs", UNCHECKABLE, "the Fig. 5 table has no rough road"))
+            rows.append(_row(3, reading, "no rough-road runs", UNCHECKABLE, "neither the Fig. 5 table nor the "
+                             "ensembles have a rough road"))
             continue
-        length = float(r["patch_length"].max())
         parts = []
         for L in sorted(r["patch_length"].unique()):
-            s = spread(r[r["patch_length"] == L], "diff_percent", ["roughness"]).set_index("roughness")
-            parts.append(f"l = {1000 * L:.0f} mm: " + "; ".join(f"{x} {_fmt_spread(s.loc[x])}" for x in lv))
-        s = spread(r[r["patch_length"] == length], "diff_percent", ["roughness"]).set_index("roughness").loc[lv]
+            sub = r[r["patch_length"] == L]
+            s = level_stats(sub, "diff_percent").set_index("roughness")
+            parts.append(f"l = {1000 * L:.0f} mm: " + "; ".join(f"{x} {_fmt_spread(s.loc[x])}" for x in lv
+                                                                 if x in s.index))
+        # each level on its longest patch; with ensembles, on theirs wherever a level has it
+        # (so that the levels are compared at one patch length)
+        pref = (float(ensemble[ensemble["reading"] == reading]["patch_length"].max())
+                if ensemble is not None and (ensemble["reading"] == reading).any() else np.inf)
+        has_pref = r.groupby("roughness")["patch_length"].transform(lambda v: bool((v == pref).any()))
+        longest = r.groupby("roughness")["patch_length"].transform("max").where(~has_pref.astype(bool), pref)
+        judged_rows = r[r["patch_length"] == longest]
+        s = level_stats(judged_rows, "diff_percent").set_index("roughness").loc[lv]
+        used = judged_rows.groupby("roughness")["patch_length"].first().loc[lv]
         reduction = -s["mean"].to_numpy(float)
         direction = bool(np.all(s["frac_negative"].to_numpy(float) >= th["seed_fraction"]))
         growing = bool(np.all(np.diff(reduction) > 0))
         observable = bool(reduction[-1] >= th["observable_percent"])
         ok = direction and growing and observable
-        why = [f"judged on the longest patch, l = {1000 * length:.0f} mm",
-               f"patch < point in ≥ {th['seed_fraction']:.0%} of seeds at every level: {'yes' if direction else 'no'} "
-               f"(shares {', '.join(f'{v:.0%}' for v in s['frac_negative'])})",
+        judged = ("judged on l = " + ", ".join(f"{1000 * L:.0f} mm ({', '.join(used.index[used == L])})"
+                                               for L in dict.fromkeys(used))
+                  if used.nunique() > 1 else f"judged on l = {1000 * float(used.iloc[0]):.0f} mm")
+        why = [source, judged,
+               f"patch < point in ≥ {th['seed_fraction']:.0%} of realisations at every level: "
+               f"{'yes' if direction else 'no'} (shares {', '.join(f'{v:.0%}' for v in s['frac_negative'])})",
                f"mean reduction grows with roughness: {'yes' if growing else 'no'}",
                f"mean reduction at {lv[-1]} {reduction[-1]:+.3g} % ≥ {th['observable_percent']:g} %: "
                f"{'yes' if observable else 'no'}"]
-        rows.append(_row(3, reading, "patch/point − 1 over seeds — " + " | ".join(parts),
+        rows.append(_row(3, reading, "patch/point − 1 over road realisations — " + " | ".join(parts),
                          HOLDS if ok else FAILS, "; ".join(why)))
     return rows
 
@@ -173,19 +265,31 @@ def _sweep_rows(tyre_peaks: pd.DataFrame, parameter: str) -> pd.DataFrame:
 
 
 def claim_tyre(tyre_peaks: pd.DataFrame, parameter: str, th: Mapping,
-               levels: Sequence[str] | None = None) -> list[dict]:
+               levels: Sequence[str] | None = None, ensemble: pd.DataFrame | None = None) -> list[dict]:
+    """Claim 4 (``stiffness``) or 5 (``damping``) per reading. ``ensemble``: the
+    ensembles' tyre-sweep changes (:func:`bridgevib.ensemble.tyre_sweep_tables`); the
+    rough levels are judged on it where it covers all of them for a reading, the smooth
+    road on the paper runs."""
     claim = 4 if parameter == "stiffness" else 5
     sign, paper = PAPER_TYRE_PERCENT[parameter]
     col = f"{parameter}_factor"
     sub = _sweep_rows(tyre_peaks, parameter)
-    if sub.empty or sub[col].nunique() < 2:
+    have_paper = not sub.empty and sub[col].nunique() >= 2
+    ens = ensemble[ensemble["parameter"] == parameter] if ensemble is not None and len(ensemble) else None
+    if not have_paper and (ens is None or ens.empty):
         return [_row(claim, "A, B", f"no {parameter} sweep", UNCHECKABLE, f"no {parameter} sweep table")]
-    ch = tyre_changes(sub, parameter)
+    ch = tyre_changes(sub, parameter) if have_paper else pd.DataFrame(columns=list(ens.columns))
     rows = []
-    for reading in dict.fromkeys(sub["reading"]):
-        r = ch[ch["reading"] == reading]
+    readings = list(dict.fromkeys(list(ch["reading"]) + (list(ens["reading"]) if ens is not None else [])))
+    for reading in readings:
+        smooth = ch[(ch["reading"] == reading) & (ch["roughness"] == SMOOTH)]
+        rough, source = _source(ch[ch["roughness"] != SMOOTH], ens, reading,
+                                levels or list(dict.fromkeys(list(ch["roughness"]) + list(ens["roughness"]
+                                                                                            if ens is not None else []))))
+        r = pd.concat([x for x in (smooth, rough) if len(x)], ignore_index=True) if len(smooth) + len(rough) \
+            else smooth
         lv = _levels(r, levels)
-        s = spread(r, "change_percent", ["roughness"]).set_index("roughness").loc[lv]
+        s = level_stats(r, "change_percent").set_index("roughness").loc[lv]
         share = s["frac_negative"] if sign < 0 else 1.0 - s["frac_negative"]
         direction = bool(np.all(share.to_numpy(float) >= th["seed_fraction"]))
         wrong = [lvl for lvl, v in share.items() if v < th["seed_fraction"]]
@@ -200,10 +304,14 @@ def claim_tyre(tyre_peaks: pd.DataFrame, parameter: str, th: Mapping,
             inside = lo <= value <= hi
             mag_ok &= inside
             mags.append(f"paper {value:+g} % at {level} {'inside' if inside else 'outside'} [{lo:+.3g}, {hi:+.3g}] %")
-        lo_f, hi_f = float(ch["factor_low"].iloc[0]), float(ch["factor_high"].iloc[0])
+        lo_f, hi_f = float(r["factor_low"].iloc[0]), float(r["factor_high"].iloc[0])
+        if r["factor_low"].nunique() > 1 or r["factor_high"].nunique() > 1:
+            raise ValueError(f"claim {claim}, reading {reading}: the sweep factors differ between the paper runs "
+                             f"and the ensembles ({sorted(set(r['factor_low']))} → {sorted(set(r['factor_high']))})")
         number = (f"{lo_f:g}→{hi_f:g}×: " + "; ".join(f"{x} {_fmt_spread(s.loc[x])}" for x in lv))
-        why = [f"{'raises' if sign > 0 else 'lowers'} in ≥ {th['seed_fraction']:.0%} of seeds at every level: "
-               + ("yes" if direction else f"no (fails at {', '.join(wrong)})")] + mags
+        why = [source + ("; smooth road: the deterministic paper run" if len(smooth) else ""),
+               f"{'raises' if sign > 0 else 'lowers'} in ≥ {th['seed_fraction']:.0%} of realisations at every "
+               "level: " + ("yes" if direction else f"no (fails at {', '.join(wrong)})")] + mags
         rows.append(_row(claim, reading, number, HOLDS if (direction and mag_ok) else FAILS, "; ".join(why)))
     return rows
 
@@ -252,11 +360,16 @@ def claim7() -> list[dict]:
 
 def build_claims(fig5_peaks: pd.DataFrame, tyre_peaks: pd.DataFrame, frequencies: pd.DataFrame | None = None,
                  thresholds: Mapping | None = None, levels: Sequence[str] | None = None,
-                 frequency_source: str = "table2.csv") -> pd.DataFrame:
-    """The claims table (one row per claim and vehicle reading); see the module docstring."""
+                 frequency_source: str = "table2.csv", ensemble_paired: pd.DataFrame | None = None,
+                 ensemble_tyre: pd.DataFrame | None = None) -> pd.DataFrame:
+    """The claims table (one row per claim and vehicle reading); see the module docstring.
+    ``ensemble_paired``: ``paired_realisations.csv`` of the ensembles; ``ensemble_tyre``:
+    their ``tyre_sweeps/changes.csv``."""
     th = {**DEFAULT_THRESHOLDS, **(thresholds or {})}
-    rows = (claim1(fig5_peaks, th) + claim2(fig5_peaks, th) + claim3(fig5_peaks, th, levels)
-            + claim_tyre(tyre_peaks, "stiffness", th, levels) + claim_tyre(tyre_peaks, "damping", th, levels)
+    paired = ensemble_patch_differences(ensemble_paired) if ensemble_paired is not None else None
+    rows = (claim1(fig5_peaks, th) + claim2(fig5_peaks, th) + claim3(fig5_peaks, th, levels, paired)
+            + claim_tyre(tyre_peaks, "stiffness", th, levels, ensemble_tyre)
+            + claim_tyre(tyre_peaks, "damping", th, levels, ensemble_tyre)
             + claim6(frequencies, th, frequency_source) + claim7())
     return pd.DataFrame(rows)
 

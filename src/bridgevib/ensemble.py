@@ -226,25 +226,30 @@ def summary_table(frame: pd.DataFrame, *, seed: int = 0) -> pd.DataFrame:
 
 #: Yang reading A / B vehicles of NOTES item 4 as case-file mappings (the same as
 #: :func:`bridgevib.experiments.yang_vehicle` with factors 1).
-def _yang_vehicle_dict(reading: str, speed: float) -> dict:
+def _yang_vehicle_dict(reading: str, speed: float, stiffness_factor: float = 1.0,
+                       damping_factor: float = 1.0) -> dict:
     from .experiments import PAPER_TYRE, YANG
 
+    kf, cf = float(stiffness_factor), float(damping_factor)
     if reading == "A":
-        return {"type": "sprung_mass", "name": "vehicle_A", "mass": YANG["mass"], "stiffness": YANG["stiffness"],
-                "damping": PAPER_TYRE["damping"], "speed": speed, "start": 0.0}
+        return {"type": "sprung_mass", "name": "vehicle_A", "mass": YANG["mass"], "stiffness": YANG["stiffness"] * kf,
+                "damping": PAPER_TYRE["damping"] * cf, "speed": speed, "start": 0.0}
     if reading == "B":
         return {"type": "quarter_car", "name": "vehicle_B", "sprung_mass": YANG["mass"], "unsprung_mass": 0.0,
                 "suspension_stiffness": YANG["stiffness"], "suspension_damping": 0.0,
-                "tyre_stiffness": PAPER_TYRE["stiffness"], "tyre_damping": PAPER_TYRE["damping"],
+                "tyre_stiffness": PAPER_TYRE["stiffness"] * kf, "tyre_damping": PAPER_TYRE["damping"] * cf,
                 "speed": speed, "start": 0.0}
     raise ValueError(f"vehicle reading must be 'A' or 'B' (NOTES item 4), got {reading!r}")
 
 
-def yang_case_dict(reading: str, contact: str, roughness: str, paper_cfg, *, patch_length: float = 0.116) -> dict:
+def yang_case_dict(reading: str, contact: str, roughness: str, paper_cfg, *, patch_length: float = 0.116,
+                   stiffness_factor: float = 1.0, damping_factor: float = 1.0) -> dict:
     """Case mapping of the Section 3 example (Yang & Yau beam, reading A or B) with
     ``contact`` (``point`` / ``patch`` of ``patch_length``) on a road of ``roughness``
     class; beam, speed, dt, modes and the roughness band come from the config's ``paper``
-    section, like the paper figures. The seed is set per realisation."""
+    section, like the paper figures. The tyre unit of the reading is scaled by
+    ``stiffness_factor`` / ``damping_factor`` (Figs. 6–7, as
+    :func:`bridgevib.experiments.yang_vehicle`). The seed is set per realisation."""
     from .experiments import YANG
 
     y, r = paper_cfg["yang"], paper_cfg["roughness"]
@@ -258,7 +263,7 @@ def yang_case_dict(reading: str, contact: str, roughness: str, paper_cfg, *, pat
         "bridge": {"type": "beam", "spans": [YANG["L"]], "E": YANG["E"], "I": YANG["I"],
                    "mass_per_length": YANG["mass_per_length"], "elements_per_span": int(y["elements"]),
                    "damping_ratio": 0.0, "modes": int(y["modes"])},
-        "vehicles": [_yang_vehicle_dict(reading, float(y["speed_kmh"]) / 3.6)],
+        "vehicles": [_yang_vehicle_dict(reading, float(y["speed_kmh"]) / 3.6, stiffness_factor, damping_factor)],
         "contact": con,
         "road": {"roughness": rough},
         "solver": {"dt": float(y["dt"])},
@@ -305,14 +310,19 @@ def ensemble_cases(ens_cfg, paper_cfg) -> dict[str, dict]:
         for reading in y.get("readings", ["A", "B"]):
             for rough in y.get("roughness", ["good", "average", "poor"]):
                 for contact in y.get("contacts", ["point", "patch"]):
+                    length = float(y.get("patch_length", 0.116)) if contact == "patch" else 0.0
                     out[f"yang_{reading}_{contact}_{rough}"] = {
                         "family": "yang", "group": f"reading {reading}", "roughness": rough, "contact": contact,
-                        "output": "midspan",
-                        "case": yang_case_dict(reading, contact, rough, paper_cfg,
-                                               patch_length=float(y.get("patch_length", 0.116)))}
+                        "output": "midspan", "reading": reading, "patch_length": length,
+                        "case": yang_case_dict(reading, contact, rough, paper_cfg, patch_length=length)}
+        if y.get("tyre_sweeps", True):
+            out.update(_tyre_sweep_cases(y, paper_cfg, out))
     lp = ens_cfg.get("luping") or {}
     if lp.get("enabled", False):
+        from .field import load
+
         site = Path(lp["dataset"])
+        measured = (load(site).get("measured") or {}).get("frequencies_hz") or [None]
         for speed in lp["speeds_kmh"]:
             for rough in lp["roughness"]:
                 for contact in lp["contacts"]:
@@ -321,8 +331,101 @@ def ensemble_cases(ens_cfg, paper_cfg) -> dict[str, dict]:
                     out[f"luping_{float(speed):g}kmh_{contact}_{rough}"] = {
                         "family": "luping", "group": f"{float(speed):g} km/h", "roughness": rough,
                         "contact": contact, "output": lp.get("sensor") or next(iter(case["outputs"])),
-                        "case": case}
+                        "measured_frequency_hz": measured[0], "case": case}
     return out
+
+
+def _tyre_sweep_cases(y: dict, paper_cfg, base: dict) -> dict[str, dict]:
+    """Ensemble cases of the Fig. 6–7 tyre sweeps (family ``yang_tyre``): every reading
+    and roughness class of ``y`` with the patch of ``paper.tyre_sweep`` and each factor of
+    its ``stiffness_factors`` / ``damping_factors``. Factor 1 is the unscaled patch case:
+    it is not run twice when ``base`` already holds it (same patch length)."""
+    sweep = paper_cfg["tyre_sweep"]
+    length = float(sweep["patch_length"])
+    out = {}
+    for reading in y.get("readings", ["A", "B"]):
+        for rough in y.get("roughness", ["good", "average", "poor"]):
+            for parameter, letter in (("stiffness", "k"), ("damping", "c")):
+                for factor in sweep[f"{parameter}_factors"]:
+                    factor = float(factor)
+                    if factor == 1.0:
+                        b = base.get(f"yang_{reading}_patch_{rough}")
+                        if b is not None and b["patch_length"] == length:
+                            continue
+                        name = f"yang_{reading}_{rough}_tyre1"
+                    else:
+                        name = f"yang_{reading}_{rough}_{letter}{factor:g}"
+                    kf, cf = (factor, 1.0) if parameter == "stiffness" else (1.0, factor)
+                    out[name] = {"family": "yang_tyre", "group": f"reading {reading}", "roughness": rough,
+                                 "contact": "patch", "output": "midspan", "reading": reading,
+                                 "patch_length": length, "parameter": parameter if factor != 1.0 else "both",
+                                 "factor": factor,
+                                 "case": yang_case_dict(reading, "patch", rough, paper_cfg, patch_length=length,
+                                                        stiffness_factor=kf, damping_factor=cf)}
+    return out
+
+
+def tyre_sweep_members(specs: dict) -> dict[tuple[str, str, str], dict[float, str]]:
+    """``{(reading, roughness, parameter): {factor: case name}}`` of the tyre-sweep
+    ensembles in ``specs``; factor 1 is the ``yang_tyre`` case of factor 1 or else the
+    ``yang`` patch case of the same reading, class and patch length."""
+    out: dict = {}
+    for name, s in specs.items():
+        if s["family"] != "yang_tyre" or s["parameter"] == "both":
+            continue
+        out.setdefault((s["reading"], s["roughness"], s["parameter"]), {})[float(s["factor"])] = name
+    for (reading, rough, parameter), members in out.items():
+        length = next(specs[n]["patch_length"] for n in members.values())
+        unit = [n for n, s in specs.items() if s.get("reading") == reading and s["roughness"] == rough
+                and s["contact"] == "patch" and s.get("patch_length") == length
+                and (s["family"] == "yang" or s.get("parameter") == "both")]
+        if unit:
+            members[1.0] = unit[-1]
+        out[(reading, rough, parameter)] = dict(sorted(members.items()))
+    return out
+
+
+def tyre_sweep_tables(realisations: dict[str, pd.DataFrame], specs: dict, *, seed: int = 0
+                      ) -> tuple[pd.DataFrame, pd.DataFrame, pd.DataFrame]:
+    """Tyre-sweep ensembles (Figs. 6–7): ``(peaks, changes, summary)``.
+
+    ``peaks``: one row per reading, class, parameter, factor and seed (``peak_m``,
+    ``daf``). ``changes``: per seed ``change_percent = 100·(peak(max factor) /
+    peak(min factor) − 1)`` with the same road (columns as
+    :func:`bridgevib.experiments.tyre_changes`). ``summary``: :func:`describe` of the
+    change with the share of realisations where it is positive and a Wilcoxon test of
+    a zero median."""
+    from scipy.stats import wilcoxon
+
+    peaks, changes, summary = [], [], []
+    for (reading, rough, parameter), members in tyre_sweep_members(specs).items():
+        frames = {}
+        for factor, name in members.items():
+            f = realisations[name]
+            out = specs[name]["output"]
+            frames[factor] = f
+            peaks.append(pd.DataFrame({"reading": reading, "roughness": rough, "parameter": parameter,
+                                       "factor": factor, "seed": f["seed"], "peak_m": f[f"{out}.peak_deflection"],
+                                       "daf": f[f"{out}.dynamic_amplification"]}))
+        lo, hi = min(members), max(members)
+        a, b = frames[lo], frames[hi]
+        if list(a["seed"]) != list(b["seed"]):
+            raise ValueError(f"{members[lo]} and {members[hi]} do not hold the same seeds: not paired")
+        out = specs[members[lo]]["output"]
+        pl, ph = a[f"{out}.peak_deflection"].to_numpy(), b[f"{out}.peak_deflection"].to_numpy()
+        ch = pd.DataFrame({"reading": reading, "roughness": rough, "seed": a["seed"], "peak_low": pl,
+                           "peak_high": ph, "parameter": parameter, "factor_low": lo, "factor_high": hi,
+                           "change_percent": 100.0 * (ph / pl - 1.0)})
+        changes.append(ch)
+        c = ch["change_percent"].to_numpy()
+        d = describe(c, seed=seed)
+        summary.append({"reading": reading, "roughness": rough, "parameter": parameter, "factor_low": lo,
+                        "factor_high": hi, "n": d["n"], "mean_change_percent": d["mean"],
+                        "mean_lo": d["mean_ci"][0], "mean_hi": d["mean_ci"][1], "std": d["std"],
+                        "p05": d["p05"], "p50": d["p50"], "p95": d["p95"], "share_positive": float(np.mean(c > 0)),
+                        "wilcoxon_p": float(wilcoxon(c).pvalue) if c.size >= 6 and np.any(c != 0) else None})
+    cat = lambda rows: pd.concat(rows, ignore_index=True) if rows else pd.DataFrame()
+    return cat(peaks), cat(changes), pd.DataFrame(summary)
 
 
 def ensemble_seeds(ens_cfg) -> list[int]:
@@ -364,11 +467,14 @@ def merge_chunks(frames: Sequence[pd.DataFrame], seeds: Sequence[int]) -> pd.Dat
     return merged
 
 
-def case_info(case) -> dict:
+def case_info(case, measured_frequency_hz: float | None = None) -> dict:
     """Fundamental (vertical bending) frequency of a case's bridge (Hz) and the
     design-code impact factors belonging to it: JTG D60 μ(f₁) and AASHTO's 33 %. For a
     grillage the lowest mode classified ``vertical_bending`` among the lowest 30 is used
-    (lateral, torsional and pier modes come first in the Luping model)."""
+    (lateral, torsional and pier modes come first in the Luping model). That is the
+    frequency a designer puts into JTG D60 (from the design model: here the simulated
+    one). A dataset's measured fundamental frequency of the real bridge is kept beside
+    it as a sensitivity: ``measured_frequency_hz``, ``jtg_d60_impact_measured``."""
     bridge = case.bridge
     if hasattr(bridge, "classify_modes"):  # grillage: the first *vertical bending* mode
         md = bridge.cached_modes(max(int(case.settings.modes or 10), 30))
@@ -378,8 +484,12 @@ def case_info(case) -> dict:
         f1, kind = float(md.frequencies[k]), labels[k]
     else:  # a beam: every mode is vertical bending
         f1, kind = float(bridge.cached_modes(case.settings.modes).frequencies[0]), "vertical_bending"
-    return {"fundamental_frequency_hz": f1, "mode_type": kind, "jtg_d60_impact": float(jtg_d60_impact_factor(f1)),
-            "aashto_impact": AASHTO_IMPACT}
+    out = {"fundamental_frequency_hz": f1, "mode_type": kind, "jtg_d60_impact": float(jtg_d60_impact_factor(f1)),
+           "aashto_impact": AASHTO_IMPACT}
+    if measured_frequency_hz is not None:
+        out.update({"measured_frequency_hz": float(measured_frequency_hz),
+                    "jtg_d60_impact_measured": float(jtg_d60_impact_factor(float(measured_frequency_hz)))})
+    return out
 
 
 def _pairs(specs: dict) -> list[tuple[tuple[str, str, str], str, str]]:
@@ -406,7 +516,8 @@ def paired_tables(realisations: dict[str, pd.DataFrame], specs: dict, *, seed: i
             raise ValueError(f"{point} and {patch} do not hold the same seeds: not paired")
         wp, wq = a[f"{out}.peak_deflection"].to_numpy(), b[f"{out}.peak_deflection"].to_numpy()
         dp, dq = a[f"{out}.dynamic_amplification"].to_numpy(), b[f"{out}.dynamic_amplification"].to_numpy()
-        frame = pd.DataFrame({"family": fam, "group": grp, "roughness": rough, "seed": a["seed"],
+        frame = pd.DataFrame({"family": fam, "group": grp, "roughness": rough,
+                              "patch_length": float(specs[patch].get("patch_length", np.nan)), "seed": a["seed"],
                               "peak_point_m": wp, "peak_patch_m": wq, "diff_m": wq - wp,
                               "diff_percent": 100.0 * (wq / wp - 1.0), "daf_point": dp, "daf_patch": dq,
                               "diff_daf": dq - dp})
@@ -431,8 +542,10 @@ def code_table(realisations: dict[str, pd.DataFrame], specs: dict, infos: dict[s
                seed: int = 0) -> pd.DataFrame:
     """Per case: the simulated impact factor ``DAF − 1`` (mean, 95 % percentile, bootstrap
     CI of the mean) beside JTG D60 μ(f₁) and AASHTO 33 %, and the probability that the
-    simulation exceeds each code value; ``static_peak_m``: the peak static deflection
-    (peak / DAF, the same for every realisation)."""
+    simulation exceeds each code value; where the case has a measured lowest frequency,
+    JTG D60 from that too (``jtg_d60_measured_f``, a sensitivity, see :func:`case_info`);
+    ``static_peak_m``: the peak static deflection (peak / DAF, the same for every
+    realisation)."""
     rows = []
     for name, spec in specs.items():
         frame, info = realisations[name], infos[name]
@@ -441,12 +554,18 @@ def code_table(realisations: dict[str, pd.DataFrame], specs: dict, infos: dict[s
         jtg, aashto = info["jtg_d60_impact"], info["aashto_impact"]
         p_jtg, p_aashto = (float(v) for v in exceedance(im, [jtg, aashto]))
         static = float(np.median(frame[f"{spec['output']}.peak_deflection"].to_numpy() / (im + 1.0)))
+        jtg_m = info.get("jtg_d60_impact_measured")
+        measured = ({"measured_frequency_hz": info["measured_frequency_hz"], "jtg_d60_measured_f": jtg_m,
+                     "p_exceed_jtg_d60_measured_f": float(exceedance(im, [jtg_m])[0])} if jtg_m is not None else
+                    {"measured_frequency_hz": np.nan, "jtg_d60_measured_f": np.nan,
+                     "p_exceed_jtg_d60_measured_f": np.nan})
         rows.append({"case": name, "family": spec["family"], "group": spec["group"],
                      "roughness": spec["roughness"], "contact": spec["contact"], "n": d["n"],
                      "static_peak_m": static, "fundamental_frequency_hz": info["fundamental_frequency_hz"],
                      "impact_mean": d["mean"], "impact_mean_lo": d["mean_ci"][0], "impact_mean_hi": d["mean_ci"][1],
                      "impact_p95": d["p95"], "impact_max": float(im.max()),
-                     "jtg_d60": jtg, "p_exceed_jtg_d60": p_jtg, "aashto": aashto, "p_exceed_aashto": p_aashto})
+                     "jtg_d60": jtg, "p_exceed_jtg_d60": p_jtg, "aashto": aashto, "p_exceed_aashto": p_aashto,
+                     **measured})
     return pd.DataFrame(rows)
 
 

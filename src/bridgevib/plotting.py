@@ -314,13 +314,14 @@ def ensemble_exceedance_figure(exceedance: pd.DataFrame, codes: pd.DataFrame, ti
     """Fig. E1: empirical exceedance probability of the dynamic amplification factor
     (bottom axis; peak mid-span deflection on the top axis), point vs patch contact with
     the same seeds, one row per vehicle reading / speed and one column per roughness
-    class; vertical lines: 1 + μ of JTG D60 (from f₁) and of AASHTO (33 %)."""
+    class; vertical lines: 1 + μ of JTG D60 (from the model's f₁; fainter: from the
+    lowest measured frequency, where the case has one) and of AASHTO (33 %)."""
     d = exceedance[exceedance["quantity"] == "daf"]
     rows, levels = _ensemble_rows(d)
     fig, axes = new_figure(len(rows), len(levels), width=3.0 * len(levels), height=2.4 * len(rows),
                            squeeze=False, sharey=True)
-    legend_done = False
     for i, (fam, grp) in enumerate(rows):
+        legend_done = False
         for j, level in enumerate(levels):
             ax = axes[i, j]
             sel = d[(d["family"] == fam) & (d["group"] == grp) & (d["roughness"] == level)]
@@ -337,6 +338,11 @@ def ensemble_exceedance_figure(exceedance: pd.DataFrame, codes: pd.DataFrame, ti
                 jtg, aashto = float(cod["jtg_d60"].iloc[0]), float(cod["aashto"].iloc[0])
                 ax.axvline(1 + jtg, color="0.2", ls=":", lw=1.1, label=f"JTG D60: 1 + μ = {1 + jtg:.3f}")
                 ax.axvline(1 + aashto, color="0.5", ls="-.", lw=1.1, label=f"AASHTO: 1 + IM = {1 + aashto:.2f}")
+                jtg_m = cod["jtg_d60_measured_f"].iloc[0] if "jtg_d60_measured_f" in cod else np.nan
+                if pd.notna(jtg_m):
+                    ax.axvline(1 + jtg_m, color="0.6", ls=(0, (1, 3)), lw=1.1,
+                               label=f"JTG D60, measured f = {cod['measured_frequency_hz'].iloc[0]:.3g} Hz: "
+                                     f"{1 + jtg_m:.3f}")
                 static = float(cod["static_peak_m"].iloc[0])
                 if static > 0:
                     top = ax.secondary_xaxis("top", functions=(lambda x, s=static: 1000 * s * x,
@@ -348,12 +354,11 @@ def ensemble_exceedance_figure(exceedance: pd.DataFrame, codes: pd.DataFrame, ti
             ax.yaxis.set_tick_params(labelleft=True)
             ax.grid(alpha=0.3)
             ax.set_title(f"{_ensemble_label(fam, grp)}, {level} road", fontsize=8)
-            if i == len(rows) - 1:
-                ax.set_xlabel("dynamic amplification factor")
+            ax.set_xlabel("dynamic amplification factor", fontsize=8)  # rows have their own scales
             if j == 0:
                 ax.set_ylabel("P(exceeded)")
-            if not legend_done:
-                ax.legend(fontsize=6, loc="lower left")
+            if not legend_done:  # the first panel of each row (the code values differ by row)
+                ax.legend(fontsize=6, loc="best")
                 legend_done = True
     if title:
         fig.suptitle(title, fontsize=9)
@@ -389,6 +394,51 @@ def ensemble_histogram_figure(paired: pd.DataFrame, title: str = ""):
                 ax.set_xlabel("peak patch / peak point − 1 (%)")
             if j == 0:
                 ax.set_ylabel("realisations")
+    if title:
+        fig.suptitle(title, fontsize=9)
+    return fig
+
+
+def ensemble_tyre_sweep_figure(changes: pd.DataFrame, paper: dict | None = None, title: str = ""):
+    """Fig. E3: distributions over road realisations of the tyre-sweep change
+    ``100·(peak(max factor)/peak(min factor) − 1)`` with the same seed (patch contact),
+    one row per vehicle reading and one column per swept parameter, one box per
+    roughness class (whiskers 5–95 %, mean: diamond); ``paper``: ``{parameter: {class:
+    percent}}`` drawn as stars where the class was run."""
+    readings = list(dict.fromkeys(changes["reading"]))
+    params = [p for p in ("stiffness", "damping") if p in set(changes["parameter"])]
+    fig, axes = new_figure(len(readings), len(params), width=3.6 * len(params), height=2.7 * len(readings),
+                           squeeze=False)
+    style = contact_style("patch")
+    for i, reading in enumerate(readings):
+        for j, parameter in enumerate(params):
+            ax = axes[i, j]
+            d = changes[(changes["reading"] == reading) & (changes["parameter"] == parameter)]
+            if d.empty:
+                ax.set_axis_off()
+                continue
+            levels = list(dict.fromkeys(d["roughness"]))
+            data = [d[d["roughness"] == lv]["change_percent"].to_numpy(float) for lv in levels]
+            ax.boxplot(data, positions=range(len(levels)), widths=0.5, whis=(5, 95), showfliers=False,
+                       patch_artist=True, boxprops={"facecolor": style["color"], "alpha": 0.35},
+                       medianprops={"color": style["color"]})
+            ax.plot(range(len(levels)), [v.mean() for v in data], "D", color=style["color"], ms=4,
+                    label=f"patch contact, mean of n = {data[0].size}")
+            marks = [(k, (paper or {}).get(parameter, {}).get(lv)) for k, lv in enumerate(levels)]
+            marks = [(k, v) for k, v in marks if v is not None]
+            if marks:
+                ax.plot(*zip(*marks), "*", color="black", ms=9, label="paper (one realisation)")
+            ax.axhline(0.0, color="0.4", lw=0.8)
+            ax.set_xticks(range(len(levels)), levels)
+            ax.grid(alpha=0.3, axis="y")
+            lo, hi = float(d["factor_low"].iloc[0]), float(d["factor_high"].iloc[0])
+            ax.set_title(f"reading {reading}: tyre {parameter} {lo:g}× → {hi:g}×", fontsize=8)
+            ax.set_ylabel("change of peak deflection (%)")
+            if i == len(readings) - 1:
+                ax.set_xlabel("roughness class")
+    handles, labels = axes[0, 0].get_legend_handles_labels()
+    if handles:  # one legend for all panels, below them (it would hide a panel's stars)
+        fig.legend(handles, labels, loc="outside lower center", ncol=len(handles), fontsize=7)
     if title:
         fig.suptitle(title, fontsize=9)
     return fig

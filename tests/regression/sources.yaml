@@ -56,3 +56,18 @@ sources:
     text: [verdict]
     numbers_in: [reproduction]
     tolerance: claims
+  # --- roughness ensembles (issue 5): paired patch - point, design codes, tyre sweeps
+  - file: results/ensembles/paired_differences.csv
+    keys: [family, group, roughness, quantity]
+    values: [n, mean_diff, mean_diff_lo, mean_diff_hi, std_diff, p05_diff, p95_diff, share_patch_below_point,
+             wilcoxon_p, mean_diff_percent]
+    tolerance: simulation
+  - file: results/ensembles/code_comparison.csv
+    keys: [case]
+    values: [n, static_peak_m, fundamental_frequency_hz, impact_mean, impact_p95, impact_max, jtg_d60,
+             p_exceed_jtg_d60, p_exceed_aashto, jtg_d60_measured_f, p_exceed_jtg_d60_measured_f]
+    tolerance: simulation
+  - file: results/ensembles/tyre_sweeps/summary.csv
+    keys: [reading, roughness, parameter]
+    values: [n, mean_change_percent, mean_lo, mean_hi, std, p05, p50, p95, share_positive, wilcoxon_p]
+    tolerance: simulation

@@ -2,8 +2,12 @@
 # (config["ensembles"]: Yang readings x contact x roughness, optionally the Luping
 # grillage x speed x contact x roughness) is split into chunks of seeds, one job each
 # (ensemble_chunk), reduced per case (ensemble_merge), then compared patch vs point with
-# the same seeds and against the design codes (ensemble_compare); figures only read tables.
-from bridgevib.ensemble import ensemble_cases, ensemble_chunks, ensemble_seeds
+# the same seeds and against the design codes (ensemble_compare), and tyre factor 0.2 vs 2
+# with the same seeds (ensemble_tyre_sweeps, Figs. 6-7); figures only read tables. The
+# claims table (paper.smk) takes its rough-road verdicts from these tables.
+import re
+
+from bridgevib.ensemble import ensemble_cases, ensemble_chunks, ensemble_seeds, tyre_sweep_members
 
 ENS = config["ensembles"]
 ENS_CASES = ensemble_cases(ENS, config["paper"])
@@ -16,11 +20,23 @@ ENSEMBLE_PACKAGE = [f"src/bridgevib/{m}.py" for m in ("__init__", "bridge", "cas
                                                       "vehicle")]
 ENS_LUPING_FILES = ([f"{ENS['luping']['dataset']}/dataset.yaml", f"{ENS['luping']['dataset']}/bridge.yaml"]
                     if ENS["luping"]["enabled"] else [])
-ENS_CASE_RE = "|".join(ENS_NAMES) if ENS_NAMES else "no_ensemble_case"
+ENS_CASE_RE = "|".join(map(re.escape, ENS_NAMES)) if ENS_NAMES else "no_ensemble_case"
+# point/patch cases (paired comparison, design codes) and the tyre-sweep cases (Figs. 6-7)
+ENS_CONTACT_NAMES = [n for n in ENS_NAMES if ENS_CASES[n]["family"] != "yang_tyre"]
+ENS_TYRE_NAMES = list(dict.fromkeys(n for m in tyre_sweep_members(ENS_CASES).values() for n in m.values()))
 # rule all's targets (none when every family is switched off)
-ENSEMBLE_TARGETS = (["results/figures/figE1_exceedance.png", "results/figures/figE2_histograms.png",
-                     "results/ensembles/paired_differences.md", "results/ensembles/code_comparison.md"]
-                    if ENS_NAMES else [])
+ENSEMBLE_TARGETS = ((["results/figures/figE1_exceedance.png", "results/figures/figE2_histograms.png",
+                      "results/ensembles/paired_differences.md", "results/ensembles/code_comparison.md"]
+                     if ENS_CONTACT_NAMES else [])
+                    + (["results/figures/figE3_tyre_sweeps.png", "results/ensembles/tyre_sweeps/summary.md"]
+                       if ENS_TYRE_NAMES else []))
+# What the claims table (paper_claims) reads from the ensembles: the Yang paired differences
+# (claim 3) and the tyre-sweep changes (claims 4-5), when those ensembles are configured.
+ENSEMBLE_CLAIM_INPUTS = {
+    **({"ens_paired": "results/ensembles/paired_realisations.csv"}
+       if any(ENS_CASES[n]["family"] == "yang" for n in ENS_CONTACT_NAMES) else {}),
+    **({"ens_tyre": "results/ensembles/tyre_sweeps/changes.csv"} if ENS_TYRE_NAMES else {}),
+}
 
 
 # The chunk files of a case (the reduction's input).
@@ -80,8 +96,8 @@ rule ensemble_compare:
     """Paired patch - point differences (same seeds) and the impact factor against JTG D60 / AASHTO."""
     input:
         "src/bridgevib/ensemble.py",
-        realisations=expand("results/ensembles/{case}/realisations.csv", case=ENS_NAMES),
-        info=expand("results/ensembles/{case}/case.json", case=ENS_NAMES),
+        realisations=expand("results/ensembles/{case}/realisations.csv", case=ENS_CONTACT_NAMES),
+        info=expand("results/ensembles/{case}/case.json", case=ENS_CONTACT_NAMES),
     output:
         paired="results/ensembles/paired_differences.csv",
         paired_md=report("results/ensembles/paired_differences.md", caption="../report/ensemble_paired.rst",
@@ -92,8 +108,8 @@ rule ensemble_compare:
                         category="Roughness ensembles"),
         exceedance="results/ensembles/exceedance.csv",
     params:
-        names=ENS_NAMES,
-        specs={n: {k: v for k, v in s.items() if k != "case"} for n, s in ENS_CASES.items()},
+        names=ENS_CONTACT_NAMES,
+        specs={n: {k: v for k, v in ENS_CASES[n].items() if k != "case"} for n in ENS_CONTACT_NAMES},
     log:
         "results/logs/ensembles/compare.log",
     conda:
@@ -135,6 +151,48 @@ rule ensemble_figE2:
         figure="figE2",
     log:
         "results/logs/ensembles/figE2.log",
+    conda:
+        "../envs/bridgevib.yaml"
+    script:
+        "../scripts/ensemble_plot.py"
+
+
+rule ensemble_tyre_sweeps:
+    """Figs. 6-7 as ensembles: peak deflection per tyre factor, and the change from the lowest to
+    the highest factor with the same seeds (the claims 4-5 basis)."""
+    input:
+        "src/bridgevib/ensemble.py",
+        realisations=expand("results/ensembles/{case}/realisations.csv", case=ENS_TYRE_NAMES),
+    output:
+        peaks="results/ensembles/tyre_sweeps/peaks.csv",
+        changes="results/ensembles/tyre_sweeps/changes.csv",
+        summary="results/ensembles/tyre_sweeps/summary.csv",
+        md=report("results/ensembles/tyre_sweeps/summary.md", caption="../report/ensemble_tyre.rst",
+                  category="Roughness ensembles"),
+    params:
+        names=ENS_TYRE_NAMES,
+        specs={n: {k: v for k, v in ENS_CASES[n].items() if k != "case"} for n in ENS_TYRE_NAMES},
+    log:
+        "results/logs/ensembles/tyre_sweeps.log",
+    conda:
+        "../envs/bridgevib.yaml"
+    script:
+        "../scripts/ensemble_tyre.py"
+
+
+rule ensemble_figE3:
+    """Distributions of the tyre-sweep change (factor 0.2 -> 2) per roughness class, with the paper's values."""
+    input:
+        "src/bridgevib/plotting.py",
+        changes=rules.ensemble_tyre_sweeps.output.changes,
+    output:
+        png=report("results/figures/figE3_tyre_sweeps.png", caption="../report/ensemble_figE3.rst",
+                   category="Roughness ensembles"),
+        pdf="results/figures/figE3_tyre_sweeps.pdf",
+    params:
+        figure="figE3",
+    log:
+        "results/logs/ensembles/figE3.log",
     conda:
         "../envs/bridgevib.yaml"
     script:

@@ -261,6 +261,9 @@ rule paper_claims:
     input:
         "src/bridgevib/claims.py",
         "src/bridgevib/experiments.py",
+        # rough-road verdicts of claims 3-5 from the roughness ensembles (ensemble.smk), when configured:
+        # named inputs ens_paired= and ens_tyre=
+        unpack(lambda wildcards: ENSEMBLE_CLAIM_INPUTS),
         fig5=expand("results/paper/fig05/peaks_{roughness}.csv", roughness=PAPER_LEVELS),
         tyre=expand("results/paper/tyre_{sweep}/peaks_{roughness}.csv", sweep=["stiffness", "damping"],
                     roughness=PAPER_LEVELS),

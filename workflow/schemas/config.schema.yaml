@@ -160,6 +160,7 @@ properties:
             items: {type: string}
             uniqueItems: true
             default: [good, average, poor]
+          tyre_sweeps: {type: boolean, default: true, description: "Figs. 6-7 ensembles: the factors and patch of paper.tyre_sweep"}
       luping:
         type: object
         default: {}

@@ -26,11 +26,16 @@ write_text(Path(sm.output.paired_md),
            "# Paired patch − point difference of the peak deflection (same seeds)\n\n"
            "diff_percent = 100·(patch/point − 1); CI: bootstrap 95 % of the mean; "
            "wilcoxon_p: two-sided signed-rank test of a zero median.\n\n" + markdown_table(show))
-cshow = codes[["case", "n", "fundamental_frequency_hz", "impact_mean", "impact_p95", "impact_max", "jtg_d60",
-               "p_exceed_jtg_d60", "aashto", "p_exceed_aashto"]]
+cols = ["case", "n", "fundamental_frequency_hz", "impact_mean", "impact_p95", "impact_max", "jtg_d60",
+        "p_exceed_jtg_d60", "aashto", "p_exceed_aashto"]
+if codes["jtg_d60_measured_f"].notna().any():
+    cols += ["measured_frequency_hz", "jtg_d60_measured_f", "p_exceed_jtg_d60_measured_f"]
 write_text(Path(sm.output.codes_md),
            "# Impact factor (DAF − 1) against JTG D60 μ(f₁) and AASHTO LRFD 33 %\n\n"
-           "p_exceed_*: share of realisations whose simulated impact factor exceeds the code value.\n\n"
-           + markdown_table(cshow))
+           "p_exceed_*: share of realisations whose simulated impact factor exceeds the code value. "
+           "fundamental_frequency_hz: the first vertical bending mode of the simulated (design) model, the "
+           "frequency a designer puts into JTG D60; *_measured_f: JTG D60 from the dataset's measured "
+           "fundamental frequency of the real bridge instead (a sensitivity; docs/ensembles.md).\n\n"
+           + markdown_table(codes[cols]))
 logging.info("%d cases, %d point/patch pairs", len(names), len(per.groupby(["family", "group", "roughness"]))
              if len(per) else 0)

@@ -13,8 +13,8 @@ logging.basicConfig(filename=sm.log[0], level=logging.INFO, format="%(asctime)s 
 spec = sm.params.spec
 frame = merge_chunks([read_realisations(p) for p in sm.input.chunks], sm.params.seeds)
 logging.info("%s: %d chunks, %d realisations", sm.wildcards.case, len(sm.input.chunks), len(frame))
-info = case_info(case_from_dict(spec["case"]))
-if sm.params.frequency is not None:  # a measured / given fundamental frequency
+info = case_info(case_from_dict(spec["case"]), spec.get("measured_frequency_hz"))
+if sm.params.frequency is not None:  # config override: ensembles.luping.fundamental_frequency_hz
     info.update({"model_frequency_hz": info["fundamental_frequency_hz"],
                  "fundamental_frequency_hz": float(sm.params.frequency),
                  "jtg_d60_impact": float(jtg_d60_impact_factor(float(sm.params.frequency)))})

@@ -5,6 +5,7 @@ import pandas as pd
 
 from bridgevib import claims
 from bridgevib import experiments as ex
+from bridgevib.ensemble import read_realisations
 from bridgevib.io import write_csv, write_text
 
 sm = snakemake  # noqa: F821
@@ -17,8 +18,12 @@ def concat(files):
 
 fig5, tyre = concat(sm.input.fig5), concat(sm.input.tyre)
 table2 = pd.read_csv(sm.input.table2[0]) if sm.input.table2 else None
+# rough-road verdicts of claims 3-5 from the roughness ensembles where the pipeline ran them
+paired = read_realisations(sm.input.ens_paired) if "ens_paired" in sm.input.keys() else None
+ens_tyre = read_realisations(sm.input.ens_tyre) if "ens_tyre" in sm.input.keys() else None
 levels = paper["roughness"]["levels"]
-table = claims.build_claims(fig5, tyre, table2, paper["claims"], levels, frequency_source=sm.params.table2)
+table = claims.build_claims(fig5, tyre, table2, paper["claims"], levels, frequency_source=sm.params.table2,
+                            ensemble_paired=paired, ensemble_tyre=ens_tyre)
 sens = ex.spread(ex.patch_point_differences(concat(sm.input.sensitivity)), "diff_percent",
                  ["reading", "roughness", "n2"])
 r = paper["roughness"]
