@@ -79,6 +79,7 @@ ensembles:
     patch_length: 0.116     # m (width: paper.yang.patch_width)
     roughness: [good, average, poor]   # paper classification (paper.roughness.standard)
     tyre_sweeps: true       # Figs. 6-7 as ensembles (factors and patch: paper.tyre_sweep)
+    unilateral: false       # true: tyres may lift off (not the paper's bonded tyre; one road at a time)
   luping:                   # Luping grillage (nominal parameters), 7-DOF truck on the centre line
     enabled: true           # ~12 s per 100 realisations at 20 km/h (dt 0.001, 30 modes), less when faster
     dataset: data/field/luping

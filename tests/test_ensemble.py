@@ -219,3 +219,22 @@ def test_tyre_sweep_tables_pair_the_same_roads():
     real["yang_A_good_c2"] = real["yang_A_good_c2"].assign(seed=seeds + 1)
     with pytest.raises(ValueError, match="same seeds"):
         tyre_sweep_tables(real, specs)
+
+
+def test_unilateral_ensemble_cases_run_one_road_at_a_time():
+    from bridgevib.case import case_from_dict
+    from bridgevib.ensemble import ensemble_cases, run_ensemble
+
+    ens = {"yang": {"readings": ["A"], "roughness": ["poor"], "contacts": ["point"], "tyre_sweeps": False,
+                    "unilateral": True}, "luping": {"enabled": False}}
+    (spec,) = ensemble_cases(ens, PAPER_CFG).values()
+    case = case_from_dict(spec["case"])
+    assert case.contacts[0].unilateral
+    with pytest.warns(RuntimeWarning, match="one at a time"):
+        frame = run_ensemble(case, [0, 1, 2])
+    bonded = run_ensemble(case_from_dict({**spec["case"], "contact": {"model": "point"}}), [0, 1, 2])
+    lifted = frame["vehicle_A.tyre.min_contact_force"].to_numpy() <= 0
+    assert lifted.any()  # reading A lifts off on most Poor roads
+    assert np.all(bonded["vehicle_A.tyre.min_contact_force"].to_numpy()[lifted] < 0)
+    np.testing.assert_allclose(frame["midspan.peak_deflection"][~lifted], bonded["midspan.peak_deflection"][~lifted],
+                               rtol=1e-10)

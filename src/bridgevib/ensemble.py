@@ -243,18 +243,21 @@ def _yang_vehicle_dict(reading: str, speed: float, stiffness_factor: float = 1.0
 
 
 def yang_case_dict(reading: str, contact: str, roughness: str, paper_cfg, *, patch_length: float = 0.116,
-                   stiffness_factor: float = 1.0, damping_factor: float = 1.0) -> dict:
+                   stiffness_factor: float = 1.0, damping_factor: float = 1.0, unilateral: bool = False) -> dict:
     """Case mapping of the Section 3 example (Yang & Yau beam, reading A or B) with
     ``contact`` (``point`` / ``patch`` of ``patch_length``) on a road of ``roughness``
     class; beam, speed, dt, modes and the roughness band come from the config's ``paper``
     section, like the paper figures. The tyre unit of the reading is scaled by
     ``stiffness_factor`` / ``damping_factor`` (Figs. 6–7, as
-    :func:`bridgevib.experiments.yang_vehicle`). The seed is set per realisation."""
+    :func:`bridgevib.experiments.yang_vehicle`). ``unilateral``: the tyre may leave the
+    road (the ensemble then runs one road at a time). The seed is set per realisation."""
     from .experiments import YANG
 
     y, r = paper_cfg["yang"], paper_cfg["roughness"]
     con = {"model": "point"} if contact == "point" else {"model": contact, "patch_length": float(patch_length),
                                                          "patch_width": float(y["patch_width"])}
+    if unilateral:
+        con["unilateral"] = True
     rough = {"standard": str(r["standard"]), "class": roughness, "seed": 0}
     for key in ("n1", "n2", "terms"):
         if r.get(key) is not None:
@@ -314,7 +317,8 @@ def ensemble_cases(ens_cfg, paper_cfg) -> dict[str, dict]:
                     out[f"yang_{reading}_{contact}_{rough}"] = {
                         "family": "yang", "group": f"reading {reading}", "roughness": rough, "contact": contact,
                         "output": "midspan", "reading": reading, "patch_length": length,
-                        "case": yang_case_dict(reading, contact, rough, paper_cfg, patch_length=length)}
+                        "case": yang_case_dict(reading, contact, rough, paper_cfg, patch_length=length,
+                                               unilateral=bool(y.get("unilateral", False)))}
         if y.get("tyre_sweeps", True):
             out.update(_tyre_sweep_cases(y, paper_cfg, out))
     lp = ens_cfg.get("luping") or {}
@@ -361,7 +365,8 @@ def _tyre_sweep_cases(y: dict, paper_cfg, base: dict) -> dict[str, dict]:
                                  "patch_length": length, "parameter": parameter if factor != 1.0 else "both",
                                  "factor": factor,
                                  "case": yang_case_dict(reading, "patch", rough, paper_cfg, patch_length=length,
-                                                        stiffness_factor=kf, damping_factor=cf)}
+                                                        stiffness_factor=kf, damping_factor=cf,
+                                                        unilateral=bool(y.get("unilateral", False)))}
     return out
 
 

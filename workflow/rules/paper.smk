@@ -275,6 +275,7 @@ rule paper_claims:
     params:
         paper=PAPER,
         table2=PAPER_TABLE2,
+        ensembles=config["ensembles"],
     log:
         "results/logs/paper_claims.log",
     conda:

@@ -161,6 +161,7 @@ properties:
             uniqueItems: true
             default: [good, average, poor]
           tyre_sweeps: {type: boolean, default: true, description: "Figs. 6-7 ensembles: the factors and patch of paper.tyre_sweep"}
+          unilateral: {type: boolean, default: false, description: "tyres may leave the road (not the paper's model); runs one road at a time"}
       luping:
         type: object
         default: {}

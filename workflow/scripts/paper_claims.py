@@ -33,6 +33,14 @@ context = (f"Section 3 runs: Yang & Yau beam, {paper['yang']['speed_kmh']:g} km/
            f"support on the rough road. Sensitivity to n2 (patch {1000 * paper['sensitivity']['patch_length']:.0f} mm "
            "vs point, mean over seeds, %): "
            + "; ".join(f"{g.reading} {g.roughness} n2 = {g.n2:g}: {g.mean:+.2f}" for g in sens.itertuples()))
+if paired is not None or ens_tyre is not None:
+    e = sm.params.ensembles
+    y = e["yang"]
+    context += (f"\n\nRough-road verdicts of claims 3–5: roughness ensembles of {e['realisations']} realisations "
+                f"per case (seeds {e['first_seed']}…{e['first_seed'] + e['realisations'] - 1}, the same for point and "
+                f"patch and for every tyre factor; readings {', '.join(y['readings'])}, classes "
+                f"{', '.join(y['roughness'])}, patch {1000 * y['patch_length']:.0f} mm; figures E2–E3, "
+                "results/ensembles/); the basis column names the source of each level.")
 write_csv(Path(sm.output.csv), table)
 write_text(Path(sm.output.md), claims.claims_markdown(table, paper["claims"], claims.reading_comparison(tyre),
                                                       context, claims.tension_summary(pd.concat([fig5, tyre]))))
