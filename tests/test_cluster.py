@@ -27,7 +27,8 @@ PAPER = {"yang": {"speed_kmh": 100.0, "dt": 0.001, "modes": 10, "elements": 20, 
          "roughness": {"standard": "paper", "n1": 0.011, "n2": 2.83, "terms": 500}}
 #: 2 cases x 3 chunks of 8 realisations (seeds 3..26)
 TINY = {"ensembles": {"realisations": 24, "chunk": 8, "first_seed": 3,
-                      "yang": {"readings": ["A"], "roughness": ["poor"], "contacts": ["point", "patch"]},
+                      "yang": {"readings": ["A"], "roughness": ["poor"], "contacts": ["point", "patch"],
+                               "tyre_sweeps": False},
                       "luping": {"enabled": False}}}
 CASES = ["yang_A_point_poor", "yang_A_patch_poor"]
 

@@ -196,6 +196,11 @@ def test_tyre_sweep_cases_build_the_vehicles_of_the_paper_runs(reading):
     # a different sweep patch: factor 1 gets its own case
     other = {**PAPER_CFG, "tyre_sweep": {**PAPER_CFG["tyre_sweep"], "patch_length": 0.2}}
     assert f"yang_{reading}_poor_tyre1" in ensemble_cases(ens, other)
+    no_sweep = {k: v for k, v in PAPER_CFG.items() if k != "tyre_sweep"}
+    with pytest.raises(ValueError, match="tyre_sweeps: false"):
+        ensemble_cases(ens, no_sweep)
+    assert all(s["family"] == "yang" for s in ensemble_cases({**ens, "yang": {**ens["yang"], "tyre_sweeps": False}},
+                                                              no_sweep).values())
 
 
 def test_tyre_sweep_tables_pair_the_same_roads():

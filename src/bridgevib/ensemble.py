@@ -344,7 +344,11 @@ def _tyre_sweep_cases(y: dict, paper_cfg, base: dict) -> dict[str, dict]:
     and roughness class of ``y`` with the patch of ``paper.tyre_sweep`` and each factor of
     its ``stiffness_factors`` / ``damping_factors``. Factor 1 is the unscaled patch case:
     it is not run twice when ``base`` already holds it (same patch length)."""
-    sweep = paper_cfg["tyre_sweep"]
+    sweep = paper_cfg.get("tyre_sweep")
+    if not sweep or not all(k in sweep for k in ("patch_length", "stiffness_factors", "damping_factors")):
+        raise ValueError("ensembles.yang.tyre_sweeps is on but paper.tyre_sweep has no patch_length, "
+                         f"stiffness_factors and damping_factors (found {sweep!r}); give them or set "
+                         "ensembles.yang.tyre_sweeps: false")
     length = float(sweep["patch_length"])
     out = {}
     for reading in y.get("readings", ["A", "B"]):
