@@ -8,7 +8,7 @@ from bridgevib import verification
 from bridgevib.bridge import BeamBridge, Damping
 from bridgevib.contact import ContactModel
 from bridgevib.solver import OutputPoint, SolverSettings, simulate
-from bridgevib.vehicle import TRUCK_TABLE3, moving_force, quarter_car, truck_7dof
+from bridgevib.vehicle import TRUCK_TABLE3, moving_force, quarter_car, sprung_mass, truck_7dof
 from bridgevib.verification import EI, MU, E, I, L, SameRoad, Sinusoid, yang_beam
 
 
@@ -151,6 +151,25 @@ def test_unilateral_contact_never_pulls():
     assert uni.contact_force.min() >= 0.0
     assert (uni.contact_force[:, 0] == 0).sum() > 10  # it was airborne for a while
     assert any("lost contact" in w for w in uni.warnings)
+
+
+def test_unilateral_contact_never_pulls_on_a_rough_road():
+    """A stiff tyre on a Poor road: steps where the tyre overlaps the road while separating
+    fast (k U + c U̇ < 0 with U > 0) must end with the tyre off, not in tension."""
+    from bridgevib.road import STANDARDS, PowerLawPSD, SpectralProfile, class_gd
+    from bridgevib.verification import KV, MV, YANG_SPEED, SameRoad
+
+    psd = PowerLawPSD(class_gd("poor", "paper"), STANDARDS["paper"].n0)
+    lifted = 0
+    for seed in range(4):
+        road = SameRoad(SpectralProfile(psd, seed=seed, terms=400, exact=True))
+        res = quiet(bridge=yang_beam(), vehicles=[sprung_mass(MV, KV, 1100.0, speed=YANG_SPEED)],
+                    contacts=ContactModel("point", unilateral=True), road=road,
+                    settings=SolverSettings(dt=1e-3, modes=8))
+        assert res.contact_force.min() >= 0.0, seed
+        assert not any("did not settle" in w for w in res.warnings)
+        lifted += int((res.contact_force[:, 0] == 0).any())
+    assert lifted >= 1  # the case really leaves the road
 
 
 def test_patch_partly_off_deck_loads_bridge_with_its_share():

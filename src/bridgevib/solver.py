@@ -445,6 +445,7 @@ class CoupledSystem:
         resid_hist = np.zeros((nt, J + len(forces.names), len(self.outputs)))
         in_contact = np.ones(J, bool)
         contact_state = np.ones((nt, J), bool)
+        unsettled = 0  # steps whose contact set did not settle within MAX_CONTACT_PASSES
         chunk = max(1, int(settings.chunk))
         for i0 in range(0, nt, chunk):
             i1 = min(nt, i0 + chunk)
@@ -474,8 +475,10 @@ class CoupledSystem:
                     X[i] = xs
                     continue
                 # unilateral tyres: solve the step with the current contact set; if a tyre in
-                # contact would pull, or a lifted tyre would penetrate, update the set and
-                # solve the step again (active set, at most MAX_CONTACT_PASSES passes)
+                # contact would pull, or a lifted tyre would penetrate *and* push (the
+                # spring-dashpot force max(0, kU + cU̇): a tyre that overlaps the road while
+                # separating faster than k/c·U stays off), update the set and solve the step
+                # again (active set, at most MAX_CONTACT_PASSES passes)
                 for _ in range(MAX_CONTACT_PASSES):
                     if in_contact.all():
                         u_new = Kinv[m] @ (Ft[m] + MC[m] @ (coef @ xs).ravel())
@@ -490,10 +493,12 @@ class CoupledSystem:
                     trial += luc * u_new
                     Ui = S[m] @ trial[0] + r_mean[i]
                     Fi = kj * Ui + cj * (S[m] @ trial[1] + D[m] @ trial[0] + self.vt[i] * r_slope[i])
-                    new_set = np.where(in_contact, Fi > 0, Ui > 0) | ~uni_mask
+                    new_set = np.where(in_contact, Fi > 0, (Ui > 0) & (Fi > 0)) | ~uni_mask
                     if np.array_equal(new_set, in_contact):
                         break
                     in_contact = new_set
+                else:  # the contact set did not settle: keep the last solution, say so
+                    unsettled += 1
                 xs = trial
                 X[i] = xs
                 contact_state[i] = in_contact
@@ -508,6 +513,9 @@ class CoupledSystem:
                 warn_list.append("unilateral contact: tyre(s) "
                                  + ", ".join(n for n, l in zip(tyres.names, lifted.any(axis=0)) if l)
                                  + " lost contact")
+            if unsettled:
+                warn_list.append(f"unilateral contact: the contact set did not settle within {MAX_CONTACT_PASSES} "
+                                 f"passes at {unsettled} step(s); the last pass was kept (reduce dt)")
         else:
             neg = (force_hist < 0).any(axis=0)
             if neg.any():
