@@ -121,3 +121,33 @@ def test_cases_the_split_does_not_hold_for_take_their_own_roads():
             res = direct(case, seeds)
             assert res.path == "one at a time"
             np.testing.assert_array_equal(frames[c]["midspan.peak_deflection"], res.peak_deflection[0])
+
+
+def test_axles_whole_steps_apart_share_one_road_evaluation_with_the_same_numbers():
+    """The 7-DOF truck's axles are 4.85 m apart: at 9.7 m/s and dt = 1 ms that is 500 steps,
+    so each track's two tyres see one road sampled on one grid, 500 steps apart, and
+    _split_road_means evaluates it once per track (at 15 m/s, 323.3 steps: once per tyre).
+    Either way every tyre's unit road means are those of its own positions (the per-tyre
+    chirp-z evaluation, to round-off), and the ensemble equals the per-tyre route."""
+    from bridgevib.ensemble import _shared_grids, _split_road_means
+    from bridgevib.road import roughness_phases, spectral_patch_means
+
+    seeds = [0, 4, 7]
+    for speed, groups in ((9.7, 2), (15.0, 4)):
+        spec = case_dict("average", "truck", "patch")
+        spec["vehicles"][0]["speed"] = speed
+        case = case_from_dict(spec)
+        system = CoupledSystem(case.bridge, case.vehicles, case.contacts, case.outputs, case.settings)
+        split = _road_split(system, case, seeds[0])
+        shared = _shared_grids(system, split[2])
+        assert len(shared) == groups
+        if groups == 2:
+            assert sorted(sorted(map(abs, s)) for _, s in shared) == [[0, 500], [0, 500]]
+        _, (mean, slope) = _split_road_means(system, split, seeds)
+        for j, (sp, amplitudes, _) in enumerate(split[2]):
+            phases = roughness_phases(seeds, sp.terms, system.tyres.track[j], split[1])
+            m, s = spectral_patch_means(sp.n, amplitudes, phases, system.xt[:, j], system.tyres.contact[j].length)
+            np.testing.assert_allclose(mean[:, j], m, rtol=0, atol=1e-11 * np.sqrt(np.mean(m ** 2)))
+            np.testing.assert_allclose(slope[:, j], s, rtol=0, atol=1e-11 * np.sqrt(np.mean(s ** 2)))
+        frames = run_ensembles({"average": case}, seeds)
+        assert_close(frames["average"], direct(case, seeds), system.tyres.static_load)

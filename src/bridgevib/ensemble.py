@@ -22,7 +22,8 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from .road import Profile, SpectralProfile, SumProfile, build_road, roughness_phases, spectral_patch_means
+from .road import (Profile, SpectralProfile, SumProfile, _uniform_patch_means, build_road, roughness_phases,
+                   spectral_patch_means)
 from .contact import road_patch_means
 from .solver import CoupledSystem
 
@@ -130,18 +131,77 @@ def _same_unit_road(a, b) -> bool:
                                 and np.array_equal(pa[1], pb[1]) for pa, pb in zip(a[2], b[2]))
 
 
+def _uniform_grid(x: np.ndarray) -> tuple[float, float] | None:
+    """``(x0, h)`` of uniformly spaced positions ``x0 + i·h`` (a tyre at constant speed;
+    the test of :func:`road.spectral_patch_means`), else None."""
+    if x.size < 3:
+        return None
+    h = (x[-1] - x[0]) / (x.size - 1)
+    if not (h > 0 and np.allclose(np.diff(x), h, rtol=1e-9, atol=1e-12 * max(1.0, abs(x[-1])))):
+        return None
+    return float(x[0]), float(h)
+
+
+#: tyres whose grids differ by k·h within this many steps share one evaluation
+SHARED_GRID_TOL = 1e-6
+
+
+def _shared_grids(system: CoupledSystem, parts) -> list[tuple[list[int], list[int]]]:
+    """Tyres whose unit roads are one function of position sampled on one grid, shifted
+    by whole steps: ``[(tyres, shifts)]``. A tyre at ``x0_j + i·h`` on the same track,
+    spectrum and patch length as a tyre at ``x0 + i·h`` with ``(x0_j − x0)/h`` a whole
+    number ``k_j`` sees at step ``i`` the road the other sees at step ``i + k_j``: the
+    axles of one vehicle at constant speed whose spacings are whole steps (the JTG D60
+    vehicle at every default speed), so one evaluation on the union of their grids serves
+    all. Tyres without such partners form groups of one (shift 0)."""
+    groups: list[tuple[list[int], list[int], tuple]] = []
+    for j, (sp, amplitudes, _rest) in enumerate(parts):
+        grid = _uniform_grid(system.xt[:, j])
+        key = (system.tyres.track[j], system.tyres.contact[j].length)
+        for g in groups:
+            jr, x0, h = g[2][:3]
+            sp_r, amp_r, _ = parts[jr]
+            if grid is None or x0 is None or key != g[2][3:] or not np.isclose(grid[1], h, rtol=1e-12, atol=0.0):
+                continue
+            if sp.terms != sp_r.terms or not (np.array_equal(sp.n, sp_r.n) and np.array_equal(amplitudes, amp_r)):
+                continue
+            k = (grid[0] - x0) / h
+            if abs(k - round(k)) <= SHARED_GRID_TOL:
+                g[0].append(j)
+                g[1].append(int(round(k)))
+                break
+        else:
+            groups.append(([j], [0], (j, *(grid if grid is not None else (None, None)), *key)))
+    return [(tyres, shifts) for tyres, shifts, _ in groups]
+
+
 def _split_road_means(system: CoupledSystem, split, seeds: Sequence[int]):
     """``((⟨r⟩, ⟨dr/dx⟩) of the deterministic rest (nt, J), (the same) of the unit roughness
-    with each seed (nt, J, R))`` of a road split by :func:`_road_split`."""
+    with each seed (nt, J, R))`` of a road split by :func:`_road_split`. The unit means
+    are views of ``(J, R, nt)`` arrays (each road's history contiguous, as the chirp-z
+    transform gives it); tyres on one grid (:func:`_shared_grids`) share one evaluation."""
     _, tracks_mode, parts = split
-    base = np.zeros((2, system.nt, system.J))
-    unit = np.zeros((2, system.nt, system.J, len(seeds)))
-    for j, (sp, amplitudes, rest) in enumerate(parts):
-        x, contact = system.xt[:, j], system.tyres.contact[j]
-        phases = roughness_phases(seeds, sp.terms, system.tyres.track[j], tracks_mode)
-        unit[0, :, j], unit[1, :, j] = spectral_patch_means(sp.n, amplitudes, phases, x, contact.length)
-        base[0, :, j], base[1, :, j] = road_patch_means(rest, x, contact)
-    return (base[0], base[1]), (unit[0], unit[1])
+    nt, J, R = system.nt, system.J, len(seeds)
+    base = np.zeros((2, nt, J))
+    unit = np.empty((2, J, R, nt))
+    for tyres, shifts in _shared_grids(system, parts):
+        j0 = tyres[int(np.argmin(shifts))]
+        lo, hi = min(shifts), max(shifts)
+        sp, amplitudes, _ = parts[j0]
+        contact, x = system.tyres.contact[j0], system.xt[:, j0]
+        phases = roughness_phases(seeds, sp.terms, system.tyres.track[j0], tracks_mode)
+        grid = _uniform_grid(x)
+        if grid is None:
+            m, sl = spectral_patch_means(sp.n, amplitudes, phases, x, contact.length)
+            unit[0, j0], unit[1, j0] = m.T, sl.T
+        else:
+            c = (amplitudes * np.sinc(sp.n * float(contact.length)))[:, None] * np.exp(1j * phases)
+            m, sl = _uniform_patch_means(sp.n, c, grid[0], grid[1], nt + hi - lo, rows=True)
+            for j, k in zip(tyres, shifts):
+                unit[0, j], unit[1, j] = m[:, k - lo:k - lo + nt], sl[:, k - lo:k - lo + nt]
+    for j, (_sp, _amplitudes, rest) in enumerate(parts):
+        base[0, :, j], base[1, :, j] = road_patch_means(rest, system.xt[:, j], system.tyres.contact[j])
+    return (base[0], base[1]), (unit[0].transpose(2, 0, 1), unit[1].transpose(2, 0, 1))
 
 
 def _system_key(case) -> str:

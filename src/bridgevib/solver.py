@@ -52,7 +52,12 @@ def single_threaded_blas():
 
 MAX_CONTACT_PASSES = 4  # re-solves of one step when a unilateral tyre lifts off or lands
 ENSEMBLE_CHUNK_BYTES = 1.5e8  # memory for the states of one chunk of an ensemble run
-ENSEMBLE_BLOCK = 64  # realisations are integrated in whole blocks of this many columns
+# realisations are integrated in whole blocks of this many columns: OpenBLAS computes a
+# column of a product the same way in every full block of 8 columns (measured on this
+# machine's SkylakeX kernels for the solver's shapes; tests/test_ensemble_scaled.py checks
+# that a case's numbers do not depend on its chunk of seeds), so padding to 8 keeps them
+# chunk-independent bit for bit at a fraction of the waste of wider blocks (100 -> 104)
+ENSEMBLE_BLOCK = 8
 
 
 @dataclass(frozen=True)
@@ -776,11 +781,15 @@ class CoupledSystem:
         # pad to a whole number of ENSEMBLE_BLOCK columns: every realisation then goes
         # through the same BLAS kernels whatever the ensemble size, so its numbers do
         # not depend on how an ensemble is split into chunks (bit for bit)
+        # (the roads are padded chunk by chunk of steps: no copy of the whole-run arrays)
         R = -(-R_given // ENSEMBLE_BLOCK) * ENSEMBLE_BLOCK
-        if R != R_given:
-            pad = np.repeat(r_mean[:, :, -1:], R - R_given, axis=2)
-            r_mean = np.concatenate([r_mean, pad], axis=2)
-            r_slope = np.concatenate([r_slope, np.repeat(r_slope[:, :, -1:], R - R_given, axis=2)], axis=2)
+
+        def padded(a: np.ndarray, i0: int, i1: int) -> np.ndarray:  # (i1 - i0, J, R), contiguous
+            out = np.empty((i1 - i0, J, R))
+            out[:, :, :R_given] = a[i0:i1]
+            out[:, :, R_given:] = a[i0:i1, :, -1:]
+            return out
+
         split = base is not None
         kj, cj = self.kj[:, None], self.cj[:, None]
         coef, Lx, luc0 = self.coef, self.Lx, self.luc
@@ -788,7 +797,7 @@ class CoupledSystem:
         luc_va = self.luc[1:, :, None]
         nout = len(self.outputs)
         # the roads' state (split: the response to r_unit alone, without loads)
-        X = self.initial_state(r_mean, r_slope, loads=not split)  # (3, nz, R)
+        X = self.initial_state(padded(r_mean, 0, 1), padded(r_slope, 0, 1), loads=not split)  # (3, nz, R)
         if split:
             b_mean, b_slope = base
             x0 = self.initial_state(b_mean, b_slope)  # (3, nz): loads and the deterministic road
@@ -803,7 +812,8 @@ class CoupledSystem:
             i1 = min(nt, i0 + chunk)
             n = i1 - i0
             ch = self.chunk(i0, i1)
-            rf = self.road_force(r_mean, r_slope, i0, i1)  # (n, J, R)
+            rm, rs = padded(r_mean, i0, i1), padded(r_slope, i0, i1)
+            rf = kj * rm + cj * self.vt[i0:i1, :, None] * rs  # (n, J, R): road_force of the chunk
             Kinv = self.effective_inverse(ch)
             MC = np.empty((n, nz, 2 * nz))
             MC[:, :, :nz] = self.M
@@ -840,8 +850,7 @@ class CoupledSystem:
                     X0c[m] = x0
             # linear outputs of the chunk, vectorised over steps and realisations
             U = ch.S @ Xc[:, 0]  # (n, J, R)
-            force = kj * (U + r_mean[i0:i1]) + cj * (ch.S @ Xc[:, 1] + ch.D @ Xc[:, 0]
-                                                     + self.vt[i0:i1, :, None] * r_slope[i0:i1])
+            force = kj * (U + rm) + cj * (ch.S @ Xc[:, 1] + ch.D @ Xc[:, 0] + self.vt[i0:i1, :, None] * rs)
             w = self.R_out @ Xc[:, 0, :nb]  # (n, nout, R)
             if correct and split:  # the prescribed forces belong to the base
                 w += ch.resid[:, :J].transpose(0, 2, 1) @ force

@@ -71,7 +71,8 @@ def spectral_patch_means(n: np.ndarray, amplitudes: np.ndarray, phases: np.ndarr
     return mean_r, mean_s
 
 
-def _uniform_patch_means(n: np.ndarray, coeff: np.ndarray, x0: float, h: float, nx: int, block: int = 16):
+def _uniform_patch_means(n: np.ndarray, coeff: np.ndarray, x0: float, h: float, nx: int, block: int = 16,
+                         rows: bool = False):
     """The sums of :func:`ensemble_patch_means` on uniformly spaced ``x_i = x0 + i·h``
     (a vehicle at constant speed): with equally spaced ``n_m = n_0 + m·Δn``,
     ``Σ_m d_m e^{2πi n_m x_i} = e^{2πi n_0 h i}·Σ_m d'_m ω^{m i}``, ``ω = e^{2πi Δn h}``,
@@ -83,7 +84,10 @@ def _uniform_patch_means(n: np.ndarray, coeff: np.ndarray, x0: float, h: float, 
     ZoomFFT is used, not ``scipy.signal.CZT``: ZoomFFT forms its chirp from the real
     phase step times integer squares, CZT raises the rounded complex ``ω`` to ``k²/2``,
     which on the project's record lengths is 40-2400 times less accurate (up to 1.3e-9
-    of the RMS against ≤ 2e-11; tests/test_road_czt.py)."""
+    of the RMS against ≤ 2e-11; tests/test_road_czt.py).
+
+    ``rows``: return the means as ``(R, nx)`` (one row per road, written without a
+    transpose) instead of ``(nx, R)``; the numbers are the same."""
     from scipy.signal import ZoomFFT
 
     K = n.size
@@ -93,13 +97,13 @@ def _uniform_patch_means(n: np.ndarray, coeff: np.ndarray, x0: float, h: float, 
     post = np.exp(2j * np.pi * n[0] * h * np.arange(nx))
     weights = np.stack([np.ones(K), 2.0 * np.pi * n])  # r and slope sums
     R = coeff.shape[1]
-    mean_r = np.empty((nx, R))
-    mean_s = np.empty((nx, R))
+    mean_r = np.empty((R, nx))
+    mean_s = np.empty((R, nx))
     for r0 in range(0, R, block):
         c = coeff[:, r0:r0 + block].T  # (b, K)
         a = (c[None, :, :] * (weights[:, None, :] * pre[None, None, :])).reshape(-1, K)  # (2b, K)
         out = zoom(a, axis=-1) * post
         b = c.shape[0]
-        mean_r[:, r0:r0 + b] = np.real(out[:b]).T
-        mean_s[:, r0:r0 + b] = -np.imag(out[b:]).T
-    return mean_r, mean_s
+        mean_r[r0:r0 + b] = np.real(out[:b])
+        np.negative(np.imag(out[b:]), out=mean_s[r0:r0 + b])
+    return (mean_r, mean_s) if rows else (mean_r.T, mean_s.T)
