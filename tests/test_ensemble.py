@@ -192,6 +192,25 @@ def test_bootstrap_ci_seeded_and_degenerate_samples():
     assert bootstrap_ci(y, _quantile(0.95)) == (pct.low, pct.high)
 
 
+def test_describe_gives_each_statistics_own_bootstrap_interval():
+    """describe bootstraps its five statistics in one scipy call; each interval is the one
+    bootstrap_ci gives that statistic alone (same resamples), to round-off, for a plain
+    sample, a tiny one (percentile route), and tied samples where BCa is undefined for
+    some statistics only (the percentile fallback per statistic)."""
+    from bridgevib.ensemble import _quantile, _std, bootstrap_ci, describe
+
+    rng = np.random.default_rng(11)
+    samples = [rng.normal(size=200), rng.exponential(size=7), np.r_[np.zeros(50), 1.0],
+               np.round(rng.normal(size=40))]
+    fns = {"mean": np.mean, "std": _std, "p05": _quantile(0.05), "p50": _quantile(0.5), "p95": _quantile(0.95)}
+    for v in samples:
+        d = describe(v, seed=4)
+        for name, fn in fns.items():
+            alone = bootstrap_ci(v, fn, seed=4)
+            np.testing.assert_allclose(d[f"{name}_ci"], alone, rtol=1e-12, atol=1e-15)
+            assert d[name] == pytest.approx(float(fn(v)), rel=1e-15, abs=1e-300)
+
+
 def test_bootstrap_ci_of_a_tiny_sample_is_stable_under_round_off():
     """n = 3 (the CI configuration's seeds): perturbing the values by 1e-12 must not move
     the interval by more than round-off. BCa fails this (its bias correction counts tied

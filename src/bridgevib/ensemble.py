@@ -312,6 +312,29 @@ def bootstrap_ci(values: np.ndarray, statistic: Callable[[np.ndarray], float], *
     quantile whose resamples and jackknife values are all tied), the percentile interval
     of the same resamples is returned. ``statistic`` may accept ``axis`` (then it is
     evaluated on all resamples at once)."""
+    return bootstrap_cis(values, [statistic], level=level, n_boot=n_boot, seed=seed, vectorized=None)[0]
+
+
+def bootstrap_cis(values: np.ndarray, statistics: Sequence[Callable], *, level: float = 0.95,
+                  n_boot: int = 2000, seed: int = 0, vectorized: bool | None = True) -> list[tuple[float, float]]:
+    """:func:`bootstrap_ci` of several statistics of one sample in one
+    ``scipy.stats.bootstrap`` call (a statistic returning one value per statistic): the
+    same resamples (one draw of ``np.random.default_rng(seed)``), jackknife and interval
+    of each statistic as its own call gives, evaluated once for all. ``vectorized``: the
+    statistics accept ``axis`` (None: let scipy tell from the signature, one statistic)."""
+    if len(statistics) == 1:
+        statistic = statistics[0]
+    else:
+        def statistic(a, axis=-1):
+            return np.stack([np.asarray(fn(a, axis=axis), dtype=float) for fn in statistics])
+    return _bootstrap_intervals(values, statistic, len(statistics), level=level, n_boot=n_boot, seed=seed,
+                                vectorized=vectorized)
+
+
+def _bootstrap_intervals(values, statistic: Callable, count: int, *, level: float, n_boot: int, seed: int,
+                         vectorized: bool | None) -> list[tuple[float, float]]:
+    """The intervals of :func:`bootstrap_cis` for a ``statistic`` giving ``count`` values
+    (a scalar for ``count`` 1)."""
     import warnings
 
     from scipy.stats import bootstrap
@@ -320,22 +343,27 @@ def bootstrap_ci(values: np.ndarray, statistic: Callable[[np.ndarray], float], *
     if values.size == 0:
         raise ValueError("bootstrap_ci needs at least one value")
     if values.size == 1 or np.all(values == values[0]):
-        v = float(statistic(values))
-        return v, v
+        v = np.atleast_1d(np.asarray(statistic(values), dtype=float))
+        return [(float(x), float(x)) for x in v]
     kw = dict(n_resamples=n_boot, confidence_level=level, rng=np.random.default_rng(seed))
+    if vectorized is not None:
+        kw["vectorized"] = vectorized
     if values.size < BCA_MIN_N:
         lo, hi = bootstrap((values,), statistic, method="percentile", **kw).confidence_interval
-        return float(lo), float(hi)
+        return list(zip(np.atleast_1d(lo).astype(float).tolist(), np.atleast_1d(hi).astype(float).tolist()))
     with warnings.catch_warnings():  # a NaN BCa bound is handled below, not warned about
         warnings.simplefilter("ignore", RuntimeWarning)  # incl. scipy's DegenerateDataWarning
         res = bootstrap((values,), statistic, method="BCa", **kw)
-    lo, hi = res.confidence_interval
-    if not (np.isfinite(lo) and np.isfinite(hi)):
-        # BCa undefined for this sample: percentile interval of the same resamples
-        res = bootstrap((values,), statistic, method="percentile", bootstrap_result=res,
-                        **{**kw, "n_resamples": 0})
-        lo, hi = res.confidence_interval
-    return float(lo), float(hi)
+    lo, hi = (np.atleast_1d(np.asarray(b, dtype=float)) for b in res.confidence_interval)
+    bad = ~(np.isfinite(lo) & np.isfinite(hi))
+    if bad.any():
+        # BCa undefined for these statistics: percentile interval of the same resamples
+        pct = bootstrap((values,), statistic, method="percentile", bootstrap_result=res,
+                        **{**kw, "n_resamples": 0}).confidence_interval
+        plo, phi = (np.atleast_1d(np.asarray(b, dtype=float)) for b in pct)
+        lo, hi = np.where(bad, plo, lo), np.where(bad, phi, hi)
+    assert lo.size == count
+    return list(zip(lo.tolist(), hi.tolist()))
 
 
 def _std(a, axis=-1):
@@ -349,16 +377,29 @@ def _quantile(q: float):
     return stat
 
 
+_DESCRIBE = ("mean", "std", "p05", "p50", "p95")
+
+
+def _describe_statistic(a, axis=-1):
+    """The statistics of :func:`describe` stacked: mean, standard deviation (ddof 1) and
+    the 5/50/95 % quantiles (one ``np.quantile`` call: the same numbers as three)."""
+    a = np.asarray(a, dtype=float)
+    q = np.quantile(a, [0.05, 0.50, 0.95], axis=axis)
+    return np.concatenate([np.mean(a, axis=axis)[None], np.asarray(_std(a, axis=axis), dtype=float)[None], q])
+
+
 def describe(values, *, seed: int = 0, level: float = 0.95) -> dict:
     """Mean, standard deviation, 5/50/95 % percentiles of a sample, each with a bootstrap
-    (BCa, :func:`bootstrap_ci`) confidence interval at ``level``."""
+    (BCa, :func:`bootstrap_ci`) confidence interval at ``level`` (one bootstrap for the
+    five, the intervals each statistic's own bootstrap gives)."""
     v = np.asarray(values, dtype=float)
     out = {"n": int(v.size)}
-    stats = {"mean": np.mean, "std": _std, "p05": _quantile(0.05), "p50": _quantile(0.50),
-             "p95": _quantile(0.95)}
-    for name, fn in stats.items():
-        out[name] = float(fn(v, axis=-1))
-        out[f"{name}_ci"] = bootstrap_ci(v, fn, level=level, seed=seed)
+    point = _describe_statistic(v.ravel())
+    cis = _bootstrap_intervals(v, _describe_statistic, len(_DESCRIBE), level=level, n_boot=2000, seed=seed,
+                               vectorized=True)
+    for name, value, ci in zip(_DESCRIBE, point, cis):
+        out[name] = float(value)
+        out[f"{name}_ci"] = ci
     return out
 
 
