@@ -73,7 +73,7 @@ paper:
 # 1000 realisations: snakemake --cores all --config 'ensembles={"realisations": 1000}'
 ensembles:
   realisations: 200         # seeds first_seed .. first_seed + realisations - 1, the same for every case
-  chunk: 100                # realisations per ensemble_chunk job (of each case of its batch)
+  chunk: 200                # realisations per ensemble_chunk job (of each case of its batch; all 200 in one: the numbers do not depend on it)
   first_seed: 0
   yang:                     # Section 3 example; beam, speed, dt, modes, roughness band: config paper:
     enabled: true

@@ -229,6 +229,20 @@ def test_objective_terms(problem3):
 
 
 # ------------------------------------------------------------------------- GA
+def test_evaluator_solves_each_point_once_and_returns_the_objectives_values(problem3):
+    """Repeated points (within a call and across calls) are solved once; every value is
+    the objective's own, in input order, serially and in a pool."""
+    obj = problem3.objective
+    pts = [[1.0, 1.1, 0.9], [1.2, 0.8, 1.0], [1.0, 1.1, 0.9], [0.7, 1.3, 1.1]]
+    direct = [obj(p) for p in pts]
+    for workers in (1, 2):
+        with Evaluator(obj, workers) as ev:
+            assert ev.map(pts) == direct
+            assert ev.solved == 3
+            assert ev.map(pts[::-1] + [[1.0, 1.0, 1.0]]) == direct[::-1] + [obj([1.0, 1.0, 1.0])]
+            assert ev.solved == 4
+
+
 def test_ga_is_repeatable_and_independent_of_worker_count(problem3):
     ds = problem3.dataset
     with Evaluator(problem3.objective, 1) as ev:

@@ -66,6 +66,7 @@ rule ensemble_chunk:
     params:
         cases=lambda w: {n: ENS_CASES[n]["case"] for n in ENS_BATCHES[w.batch]},
     threads: 1
+    priority: 10  # the ensembles' chain (chunks -> merge -> comparison, figures) before the short jobs (scheduling only)
     log:
         "results/logs/ensembles/chunks/{batch}_{first}_{last}.log",
     conda:
@@ -91,6 +92,7 @@ rule ensemble_merge:
         chunk_dirs=ENS_CHUNK_DIRS,
         seeds=ENS_SEEDS,
         frequency=ENS["luping"]["fundamental_frequency_hz"],
+    priority: 10
     log:
         "results/logs/ensembles/merge.log",
     conda:
@@ -117,6 +119,7 @@ rule ensemble_compare:
     params:
         names=ENS_CONTACT_NAMES,
         specs={n: {k: v for k, v in ENS_CASES[n].items() if k != "case"} for n in ENS_CONTACT_NAMES},
+    priority: 10
     log:
         "results/logs/ensembles/compare.log",
     conda:

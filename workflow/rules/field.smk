@@ -83,6 +83,9 @@ rule field_updating:
         seed=FIELD["updating"]["seed"],
         quick=FIELD["updating"]["quick"],
     threads: FIELD["updating"]["threads"]
+    # scheduling only (no effect on results): the head of the pipeline's longest chain
+    # (updating -> the site's simulations -> its figures) starts first on a small machine
+    priority: 30
     wildcard_constraints:
         site=FIELD_SITES.regex("updating"),
     log:
@@ -115,6 +118,7 @@ for _site in FIELD_SITES.with_capability("simulations"):
             modes=FIELD["modes"],
         log:
             f"results/logs/field/{_site}/simulate.log",
+        priority: 20  # next on the longest chain (scheduling only)
         conda:
             "../envs/bridgevib.yaml"
         script:

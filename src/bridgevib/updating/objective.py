@@ -96,12 +96,17 @@ class Evaluator:
     ``workers ≤ 1`` evaluates in this process; otherwise a pool of ``workers``
     processes, each holding its own copy of the objective (sent once, at start-up).
     Results come back in input order, so they do not depend on the worker count.
+    A point met before (the GA's unchanged offspring and survivors, repeated GA seeds
+    and restarts: ~13 % of the Luping run's points) is not solved again: the objective
+    is pure, so its stored value is the value (:attr:`solved` counts the solves).
     Use as a context manager so the pool is closed.
     """
 
     def __init__(self, objective: FrequencyObjective, workers: int = 1):
         self.objective = objective
         self.workers = max(1, int(workers))
+        self._values: dict[tuple[float, ...], float] = {}
+        self.solved = 0
         self._pool = None
         if self.workers > 1:
             ctx = multiprocessing.get_context("fork" if "fork" in multiprocessing.get_all_start_methods()
@@ -109,12 +114,18 @@ class Evaluator:
             self._pool = ctx.Pool(self.workers, initializer=_init_worker, initargs=(objective,))
 
     def map(self, points: Iterable[Sequence[float]]) -> list[float]:
-        pts = [list(map(float, p)) for p in points]
-        if self._pool is None:
-            with blas_threads(1):
-                return [self.objective(p) for p in pts]
-        chunk = max(1, math.ceil(len(pts) / (4 * self.workers)))
-        return self._pool.map(_worker_evaluate, pts, chunksize=chunk)
+        pts = [tuple(map(float, p)) for p in points]
+        new = [p for p in dict.fromkeys(pts) if p not in self._values]
+        if new:
+            if self._pool is None:
+                with blas_threads(1):
+                    values = [self.objective(list(p)) for p in new]
+            else:
+                chunk = max(1, math.ceil(len(new) / (4 * self.workers)))
+                values = self._pool.map(_worker_evaluate, [list(p) for p in new], chunksize=chunk)
+            self._values.update(zip(new, values))
+            self.solved += len(new)
+        return [self._values[p] for p in pts]
 
     def close(self) -> None:
         if self._pool is not None:

@@ -152,7 +152,7 @@ properties:
     additionalProperties: false
     properties:
       realisations: {type: integer, minimum: 1, default: 200, description: "seeds per case (the same for every case: paired)"}
-      chunk: {type: integer, minimum: 1, default: 100, description: "realisations per ensemble_chunk job (of every case of its batch) (-)"}
+      chunk: {type: integer, minimum: 1, default: 200, description: "realisations per ensemble_chunk job (of every case of its batch; the numbers do not depend on it) (-)"}
       first_seed: {type: integer, minimum: 0, default: 0, description: "first seed of every case's realisations (-)"}
       yang:
         description: "Section 3 example ensembles (beam, speed, dt, modes and roughness band: paper:)"
