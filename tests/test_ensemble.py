@@ -7,7 +7,7 @@ import pytest
 
 from bridgevib.contact import ContactModel
 from bridgevib.road import STANDARDS, PowerLawPSD, SpectralProfile, class_gd, ensemble_patch_means
-from bridgevib.solver import CoupledSystem, SolverSettings, simulate
+from bridgevib.solver import CoupledSystem, OutputPoint, SolverSettings, simulate
 from bridgevib.verification import KV, MV, YANG_SPEED, SameRoad, yang_beam
 from bridgevib.vehicle import sprung_mass, truck_7dof
 
@@ -84,6 +84,45 @@ def test_unilateral_ensemble_falls_back_to_one_at_a_time_with_a_message():
     assert batch.path == "batched"
     np.testing.assert_allclose(ens.peak_deflection[0, ~lifted], batch.peak_deflection[0, ~lifted], rtol=1e-10)
     assert np.all(batch.min_contact_force[0, lifted] < 0.0)  # the bonded tyre pulls where the other lifts
+
+
+@pytest.mark.parametrize("unilateral", [False, True])
+def test_ensemble_histories_on_request_equal_the_step_loop(unilateral):
+    """``histories=True``: the batched kernel (or the unilateral fallback) also returns
+    each road's output deflection history, equal to the step loop's (simulate) to
+    round-off; the statistics are bit for bit those of the default run, which keeps no
+    history (``deflection`` None)."""
+    profs = profiles(3)
+    settings = SolverSettings(dt=1e-3, modes=8)
+    contact = ContactModel("patch", 0.116, 0.235, unilateral=unilateral)
+    vehicle = lambda: sprung_mass(MV, KV, 1100.0, speed=YANG_SPEED)
+    system = CoupledSystem(yang_beam(), [vehicle()], contact, settings=settings,
+                           outputs=[OutputPoint("midspan", 12.5), OutputPoint("quarter", 6.25)])
+    shape = (system.nt, system.J, len(profs))
+    r_mean, r_slope = np.empty(shape), np.empty(shape)
+    r_mean[:, 0], r_slope[:, 0] = ensemble_patch_means(profs, system.xt[:, 0], contact.length, method="direct")
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)
+        plain = system.integrate_ensemble(r_mean, r_slope)
+        ens = system.integrate_ensemble(r_mean, r_slope, histories=True)
+        single = [simulate(yang_beam(), [vehicle()], contact, road=SameRoad(p), settings=settings,
+                           outputs=system.outputs) for p in profs]
+    assert plain.deflection is None
+    assert ens.path == ("one at a time" if unilateral else "batched")
+    assert ens.deflection.shape == (system.nt, 2, len(profs))
+    for r, res in enumerate(single):
+        np.testing.assert_allclose(ens.deflection[:, :, r], res.deflection, rtol=0,
+                                   atol=1e-10 * np.abs(res.deflection).max())
+    np.testing.assert_array_equal(ens.peak_deflection, ens.deflection.max(axis=0))
+    for name in ("peak_deflection", "time_of_peak", "min_contact_force", "rms_acceleration"):
+        np.testing.assert_array_equal(getattr(ens, name), getattr(plain, name))
+    if unilateral:
+        return
+    # the linear split (integrate_ensemble_scaled) keeps them too: r = 0 + s·r_unit
+    s = 0.7
+    zeros = np.zeros(shape[:2])
+    scaled = system.integrate_ensemble_scaled(zeros, zeros, r_mean / s, r_slope / s, [s], histories=True)[0]
+    np.testing.assert_allclose(scaled.deflection, ens.deflection, rtol=0, atol=1e-10 * np.abs(ens.deflection).max())
 
 
 # ------------------------------------------------------------ case-level ensembles

@@ -49,6 +49,90 @@ def test_smooth_road_patch_difference_small_and_vanishing_with_length():
     assert diff[0.001] < 1e-3
 
 
+BATCH_CASES = [ex.YangCase(r, lv, s, c, length, stiffness_factor=kf)
+               for r in ("A", "B") for lv, seeds in (("smooth", [None]), ("good", [1, 2]), ("poor", [1, 2, 3]))
+               for s in seeds for c, length, kf in (("point", 0.0, 1.0), ("patch", 0.0, 1.0), ("patch", 0.116, 1.0),
+                                                     ("patch", 0.116, 2.0))]
+BATCH_CASES += [ex.YangCase("B", "smooth", None, "point", 0.0, damping_factor=0.2)]  # a system with one road
+BATCH_CASES += [ex.YangCase(r, "poor", 2, c, length, n2=5.0)  # a case's own n2 (the sensitivity panel)
+                for r in ("A", "B") for c, length in (("point", 0.0), ("patch", 0.232))]
+
+
+def test_batched_yang_cases_equal_the_step_loop_one_case_at_a_time():
+    """run_yang_cases integrates the cases of one coupled system together (one road per
+    column of the batched kernel, histories kept); the one-at-a-time step loop
+    (``batched=False``) is the reference. Peaks, histories and the patch-vs-point
+    differences agree to 1e-9 of their scale (peak deflections relative; contact forces
+    relative to the static tyre load, as the minimum may be near zero; histories and
+    the history difference relative to the largest deflection), times of peak exactly."""
+    kw = dict(FAST, terms=300, history_seeds=(None, 1))
+    hist, peaks = ex.run_yang_cases(BATCH_CASES, **kw)
+    hist_ref, peaks_ref = ex.run_yang_cases(BATCH_CASES, **kw, batched=False)
+    assert list(peaks.columns) == list(peaks_ref.columns) and list(hist.columns) == list(hist_ref.columns)
+    meta = list(ex.YangCase.__dataclass_fields__)
+    pd.testing.assert_frame_equal(peaks[meta], peaks_ref[meta])
+    pd.testing.assert_frame_equal(hist[meta + ["t", "x_vehicle"]], hist_ref[meta + ["t", "x_vehicle"]])
+    np.testing.assert_allclose(peaks.peak_midspan, peaks_ref.peak_midspan, rtol=1e-9)
+    np.testing.assert_array_equal(peaks.time_of_peak, peaks_ref.time_of_peak)
+    np.testing.assert_allclose(peaks.peak_static_midspan, peaks_ref.peak_static_midspan, rtol=1e-12)
+    load = ex.YANG["mass"] * GRAVITY
+    np.testing.assert_allclose(peaks.min_contact_force, peaks_ref.min_contact_force, rtol=0, atol=1e-9 * load)
+    np.testing.assert_allclose(peaks.history_diff_vs_point, peaks_ref.history_diff_vs_point, rtol=0, atol=1e-9)
+    np.testing.assert_allclose(hist.midspan, hist_ref.midspan, rtol=0, atol=1e-9 * np.abs(hist_ref.midspan).max())
+    assert set(hist.seed.dropna()) == {1} and hist.roughness.nunique() == 3  # smooth, good and poor seed 1
+    zero = (peaks.contact == "patch") & (peaks.patch_length == 0.0)
+    assert zero.sum() == 12 and peaks.loc[zero, "history_diff_vs_point"].max() <= 1e-12  # claim 1
+    patch = (peaks.contact == "patch") & (peaks.patch_length > 0) & (peaks.stiffness_factor == 1.0)
+    assert peaks.loc[patch, "history_diff_vs_point"].min() > 1e-5  # ...while a real patch differs
+    point = peaks[peaks.contact == "point"].groupby("reading").peak_midspan
+    assert (point.nunique() == point.size()).all()  # every road (and damping) gives its own answer
+
+
+def test_batched_yang_cases_give_each_case_its_own_road(monkeypatch):
+    """The roads fed to the batched kernel are those of experiments.roughness_road with
+    each case's level, seed, n1, n2 (its own n2 where set) and terms: the patch means of
+    the very profile the step loop gets (bit for bit), whose phases are
+    ``default_rng(seed).uniform(0, 2π, terms)`` and whose frequency band is the case's;
+    the smooth road is a column of zeros. Every column is a different road."""
+    from bridgevib.solver import CoupledSystem
+
+    fed = []
+    original = CoupledSystem.integrate_ensemble
+
+    def spy(self, r_mean, r_slope, **kw):
+        fed.append((self, r_mean.copy(), r_slope.copy()))
+        return original(self, r_mean, r_slope, **kw)
+
+    monkeypatch.setattr(CoupledSystem, "integrate_ensemble", spy)
+    terms, n1 = 300, 0.02
+    ex.run_yang_cases(BATCH_CASES, **FAST, terms=terms, n1=n1, n2=4.0)
+    groups: dict = {}  # the cases of each coupled system, in the given order
+    for case in BATCH_CASES:
+        groups.setdefault(ex._yang_system_key(case), []).append(case)
+    batched = [g for g in groups.values() if len({c.road_key() for c in g}) > 1]  # one-road systems: step loop
+    assert len(fed) == len(batched) == 8
+    for (system, r_mean, r_slope), group in zip(fed, batched):
+        c0 = group[0]
+        assert system.vehicles[0].name == f"vehicle_{c0.reading}"
+        assert system.contacts[0] == ex.contact_model(c0.contact, c0.patch_length)
+        tyre = ex.yang_vehicle(c0.reading, stiffness_factor=c0.stiffness_factor).tyres[0]
+        assert system.tyres.k[0] == tyre.stiffness
+        roads = list(dict.fromkeys(c.road_key() for c in group))
+        assert r_mean.shape == (system.nt, 1, len(roads))
+        for col, (level, seed, case_n2) in enumerate(roads):
+            road = ex.roughness_road(level, seed, n1=n1, n2=case_n2 if case_n2 is not None else 4.0, terms=terms)
+            if road is None:
+                assert level == "smooth" and not r_mean[:, :, col].any() and not r_slope[:, :, col].any()
+                continue
+            prof = road.track("left")
+            np.testing.assert_array_equal(prof.phases, np.random.default_rng(seed).uniform(0, 2 * np.pi, terms))
+            assert (prof.terms, prof.n1, prof.n2) == (terms, n1, 5.0 if case_n2 == 5.0 else 4.0)
+            mean, slope = system.road_means(road)
+            np.testing.assert_array_equal(r_mean[:, :, col], mean)
+            np.testing.assert_array_equal(r_slope[:, :, col], slope)
+        assert len({r_mean[:, 0, k].tobytes() for k in range(r_mean.shape[2])}) == r_mean.shape[2]
+
+
 def test_reading_B_with_rigid_tyre_is_reading_A():
     # a massless tyre of (practically) infinite stiffness in series is no tyre at all:
     # quarter car (5750 kg on 1595 kN/m + 1100 N·s/m over a rigid tyre) = sprung mass

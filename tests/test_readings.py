@@ -141,8 +141,8 @@ def test_eq30_reading_sets_the_contact_option_only_on_patches():
 
 def test_baseline_row_equals_the_paper_pipeline():
     """The readings' baseline (batched ensembles, case mappings) gives the paper
-    pipeline's numbers (experiments.run_yang_cases: one road at a time, tabulated
-    roughness) for the same seeds: Fig. 5, 6 and 7 percentages per realisation."""
+    pipeline's numbers (experiments.run_yang_cases: tabulated roughness, the roads of
+    each system batched) for the same seeds: Fig. 5, 6 and 7 percentages per realisation."""
     seeds = [1, 2, 3]
     mine = rd.run_reading("baseline", PAPER, seeds)
     run = lambda expand: ex.run_yang_cases([c for lv in ("smooth", "poor") for c in expand(lv)],

@@ -194,7 +194,7 @@ def run_yang_cases(cases: Sequence[YangCase], *, dt: float = 2.5e-4, modes: int 
                    speed: float = YANG["speed"], patch_width: float = PAPER_TYRE["patch_width"],
                    standard: str = "paper", n1: float | None = None, n2: float | None = None,
                    terms: int | None = None, history_seeds: Sequence[int | None] = (None,),
-                   ) -> tuple[pd.DataFrame, pd.DataFrame]:
+                   batched: bool = True) -> tuple[pd.DataFrame, pd.DataFrame]:
     """Simulate Section 3 cases; returns ``(histories, peaks)``.
 
     ``histories`` (long form, only cases whose seed is in ``history_seeds``): the case
@@ -204,33 +204,37 @@ def run_yang_cases(cases: Sequence[YangCase], *, dt: float = 2.5e-4, modes: int 
     ``max_t |w(t) − w_point(t)| / max_t |w_point|`` against the point-contact case of the
     same reading, road and tyre factors (NaN when that case is not in ``cases``).
     A case's ``n2`` (if set) overrides the ``n2`` argument. The road of each (roughness,
-    seed, n2) is built once and shared by all its cases.
-    """
+    seed, n2) is built once (:func:`roughness_road`) and shared by all its cases.
+
+    ``batched`` (default): the cases that share one coupled system (reading, tyre
+    factors, contact model and patch length) are integrated together, one road per
+    column, by :meth:`~bridgevib.solver.CoupledSystem.integrate_ensemble` (keeping the
+    deflection histories); each road enters as the patch means of the very road object
+    the one-at-a-time path uses. ``batched=False``: one
+    :func:`~bridgevib.solver.simulate` per case (the step loop; the reference path).
+    The two agree to round-off (tests/test_experiments.py)."""
     bridge = yang_bridge(elements)
+    settings = SolverSettings(dt=dt, modes=modes)
     roads: dict = {}
-    rows, peaks, series = [], [], {}
-    history_seeds = set(history_seeds)
-    for case in cases:
+
+    def road_of(case: YangCase):
         key = case.road_key()
         if key not in roads:
             roads[key] = roughness_road(case.roughness, case.seed, standard=standard, n1=n1,
                                         n2=case.n2 if case.n2 is not None else n2, terms=terms)
-        veh = yang_vehicle(case.reading, stiffness_factor=case.stiffness_factor,
-                           damping_factor=case.damping_factor, speed=speed)
-        con = contact_model(case.contact, case.patch_length, patch_width)
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore", RuntimeWarning)
-            res = simulate(bridge, [veh], con, road=roads[key], settings=SolverSettings(dt=dt, modes=modes))
-        w = res.deflection[:, 0]
+        return roads[key]
+
+    runs = (_yang_batched if batched else _yang_one_at_a_time)(cases, bridge, settings, road_of, speed, patch_width)
+    rows, peaks, series = [], [], {}
+    history_seeds = set(history_seeds)
+    for case, (t, x_vehicle, w, static_peak, min_force) in zip(cases, runs):
         meta = asdict(case)
         series[case] = w
         k = int(np.argmax(w))
-        peaks.append({**meta, "peak_midspan": float(w[k]), "time_of_peak": float(res.t[k]),
-                      "peak_static_midspan": float(res.static_deflection[:, 0].max()),
-                      "min_contact_force": float(res.contact_force[:, 0].min())})
+        peaks.append({**meta, "peak_midspan": float(w[k]), "time_of_peak": float(t[k]),
+                      "peak_static_midspan": float(static_peak), "min_contact_force": float(min_force)})
         if case.seed in history_seeds:
-            rows.append(pd.DataFrame({**meta, "t": res.t, "x_vehicle": res.tyre_positions[:, 0],
-                                      "midspan": w}))
+            rows.append(pd.DataFrame({**meta, "t": t, "x_vehicle": x_vehicle, "midspan": w}))
     for row, case in zip(peaks, cases):
         ref = series.get(replace(case, contact="point", patch_length=0.0))
         w = series[case]
@@ -242,6 +246,67 @@ def run_yang_cases(cases: Sequence[YangCase], *, dt: float = 2.5e-4, modes: int 
     cols = list(YangCase.__dataclass_fields__) + ["t", "x_vehicle", "midspan"]
     hist = pd.concat(rows, ignore_index=True) if rows else pd.DataFrame(columns=cols)
     return hist, pd.DataFrame(peaks)
+
+
+def _yang_system_key(case: YangCase) -> tuple:
+    """Cases with the same key share one coupled system (they differ only in the road)."""
+    return (case.reading, case.stiffness_factor, case.damping_factor, case.contact, case.patch_length)
+
+
+def _yang_one_at_a_time(cases, bridge, settings, road_of, speed, patch_width) -> list[tuple]:
+    """``(t, x_vehicle, midspan deflection, peak static midspan, min contact force)`` of
+    every case from one :func:`simulate` each."""
+    out = []
+    for case in cases:
+        veh = yang_vehicle(case.reading, stiffness_factor=case.stiffness_factor,
+                           damping_factor=case.damping_factor, speed=speed)
+        con = contact_model(case.contact, case.patch_length, patch_width)
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", RuntimeWarning)
+            res = simulate(bridge, [veh], con, road=road_of(case), settings=settings)
+        out.append((res.t, res.tyre_positions[:, 0], res.deflection[:, 0],
+                    res.static_deflection[:, 0].max(), res.contact_force[:, 0].min()))
+    return out
+
+
+def _yang_batched(cases, bridge, settings, road_of, speed, patch_width) -> list[tuple]:
+    """What :func:`_yang_one_at_a_time` returns, from one batched integration per coupled
+    system: the roads of its cases (each built once, a smooth road as zeros) are the
+    columns of one ensemble, and the kernel keeps their deflection histories. A system
+    with a single road (the smooth level) is run by the step loop, which costs less than a
+    batch of one column."""
+    from .solver import CoupledSystem
+
+    groups: dict[tuple, list[int]] = {}
+    for i, case in enumerate(cases):
+        groups.setdefault(_yang_system_key(case), []).append(i)
+    out: list = [None] * len(cases)
+    for members in groups.values():
+        c0 = cases[members[0]]
+        if len({cases[i].road_key() for i in members}) == 1:  # one road (smooth): the step loop
+            single = _yang_one_at_a_time([c0], bridge, settings, road_of, speed, patch_width)[0]
+            for i in members:  # (the members are copies of one case)
+                out[i] = single
+            continue
+        veh = yang_vehicle(c0.reading, stiffness_factor=c0.stiffness_factor, damping_factor=c0.damping_factor,
+                           speed=speed)
+        system = CoupledSystem(bridge, [veh], contact_model(c0.contact, c0.patch_length, patch_width),
+                               settings=settings)
+        columns: dict = {}  # road key -> (column of the ensemble, its patch means (nt, J) each)
+        for i in members:
+            key = cases[i].road_key()
+            if key not in columns:  # a road shared by several cases is one column
+                columns[key] = (len(columns), system.road_means(road_of(cases[i])))
+        r_mean = np.stack([m[0] for _, m in columns.values()], axis=2)  # (nt, J, R)
+        r_slope = np.stack([m[1] for _, m in columns.values()], axis=2)
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", RuntimeWarning)
+            res = system.integrate_ensemble(r_mean, r_slope, histories=True)
+        static = res.peak_static_deflection[0]
+        for i in members:
+            r = columns[cases[i].road_key()][0]
+            out[i] = (system.t, system.xt[:, 0], res.deflection[:, 0, r], static, res.min_contact_force[0, r])
+    return out
 
 
 def yang_settings(paper_cfg: Mapping) -> dict:

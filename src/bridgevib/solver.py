@@ -691,12 +691,16 @@ class CoupledSystem:
                       modal_coordinates=u if own else u[:, :nb].copy())
 
 
-    def integrate_ensemble(self, r_mean: np.ndarray, r_slope: np.ndarray) -> "EnsembleResult":
+    def integrate_ensemble(self, r_mean: np.ndarray, r_slope: np.ndarray, *,
+                           histories: bool = False) -> "EnsembleResult":
         """Advance R roads at once: patch means ``(nt, J, R)``. The system is linear in
         the road input, so every road shares the time-varying matrices and each step's
         effective inverse serves all right-hand sides. Statistics are streamed (peak
         deflection and its time, peak |acceleration|, minimum contact force per
-        realisation); no time histories are kept.
+        realisation); no time histories are kept, unless ``histories=True``: then the
+        output deflections of every step and road are kept too
+        (:attr:`EnsembleResult.deflection`, ``(nt, nout, R)``, the numbers of
+        :meth:`integrate`'s ``Result.deflection`` to round-off).
 
         With unilateral contact the contact set, hence the matrices, differ between
         roads, so the batch does not apply: the roads are then integrated one at a time
@@ -707,20 +711,24 @@ class CoupledSystem:
                 warnings.warn(f"unilateral contact: the {r_mean.shape[2]} road realisations are integrated "
                               "one at a time (the contact set depends on the road, so one effective matrix "
                               "per step cannot serve them all)", RuntimeWarning, stacklevel=2)
-                return self._ensemble_one_at_a_time(r_mean, r_slope)
-            return self._integrate_ensemble(r_mean, r_slope)
+                return self._ensemble_one_at_a_time(r_mean, r_slope, histories=histories)
+            return self._integrate_ensemble(r_mean, r_slope, histories=histories)
 
-    def _ensemble_one_at_a_time(self, r_mean: np.ndarray, r_slope: np.ndarray) -> "EnsembleResult":
+    def _ensemble_one_at_a_time(self, r_mean: np.ndarray, r_slope: np.ndarray,
+                                histories: bool = False) -> "EnsembleResult":
         """The statistics of :meth:`_integrate_ensemble` from one :meth:`integrate` per road."""
         R, nout, J = r_mean.shape[2], len(self.outputs), self.J
         peak, t_peak, peak_acc = np.empty((nout, R)), np.empty((nout, R)), np.empty((nout, R))
         min_force, static = np.full((J, R), np.inf), np.zeros(nout)
         max_force, force_dev, force_sq = np.full((J, R), -np.inf), np.zeros((J, R)), np.zeros((J, R))
         acc_sq = np.zeros((nout, R))
+        deflection = np.empty((self.nt, nout, R)) if histories else None
         for r in range(R):
             res = self._integrate(np.ascontiguousarray(r_mean[:, :, r]), np.ascontiguousarray(r_slope[:, :, r]))
             k = np.argmax(res.deflection, axis=0)
             peak[:, r] = res.deflection[k, np.arange(nout)]
+            if histories:
+                deflection[:, :, r] = res.deflection
             t_peak[:, r] = self.t[k]
             peak_acc[:, r] = np.abs(res.acceleration).max(axis=0)
             acc_sq[:, r] = (res.acceleration ** 2).sum(axis=0)
@@ -733,6 +741,7 @@ class CoupledSystem:
         return EnsembleResult(output_names=[o.name for o in self.outputs], tyre_names=list(self.tyres.names),
                               peak_deflection=peak, time_of_peak=t_peak, peak_acceleration=peak_acc,
                               min_contact_force=min_force, peak_static_deflection=static, path="one at a time",
+                              deflection=deflection,
                               **self._time_statistics(acc_sq, max_force, force_dev, force_sq))
 
     def _time_statistics(self, acc_sq, max_force, force_dev, force_sq) -> dict:
@@ -745,7 +754,8 @@ class CoupledSystem:
                 "contact_force_std": std, "static_contact_force": self.tyres.static_load.copy()}
 
     def integrate_ensemble_scaled(self, base_mean: np.ndarray, base_slope: np.ndarray, unit_mean: np.ndarray,
-                                  unit_slope: np.ndarray, scales: Sequence[float]) -> list["EnsembleResult"]:
+                                  unit_slope: np.ndarray, scales: Sequence[float], *,
+                                  histories: bool = False) -> list["EnsembleResult"]:
         """Ensembles of the roads ``r = r_base + s·r_unit`` for every ``s`` of ``scales``
         at once: ``r_base`` (patch means ``(nt, J)``: the deterministic road, e.g. bumps;
         zeros for none), ``r_unit`` ``(nt, J, R)``: R random roads of one spectrum shape.
@@ -758,19 +768,23 @@ class CoupledSystem:
         Roughness classes of one spectrum shape differ only by ``s = sqrt(φ(n0))``, so the
         classes of a case share one integration. Returns one :class:`EnsembleResult` per
         scale. Unilateral contact is not linear: each scale's roads are then run by
-        :meth:`integrate_ensemble` (one road at a time)."""
+        :meth:`integrate_ensemble` (one road at a time). ``histories``: as in
+        :meth:`integrate_ensemble`."""
         scales = [float(s) for s in scales]
         if any(c.unilateral for c in self.tyres.contact):
             return [self.integrate_ensemble(base_mean[:, :, None] + s * unit_mean,
-                                            base_slope[:, :, None] + s * unit_slope) for s in scales]
+                                            base_slope[:, :, None] + s * unit_slope, histories=histories)
+                    for s in scales]
         with single_threaded_blas():
-            return self._integrate_ensemble(unit_mean, unit_slope, base=(base_mean, base_slope), scales=scales)
+            return self._integrate_ensemble(unit_mean, unit_slope, base=(base_mean, base_slope), scales=scales,
+                                            histories=histories)
 
     def _integrate_ensemble(self, r_mean: np.ndarray, r_slope: np.ndarray, base=None,
-                            scales: Sequence[float] = (1.0,)):
+                            scales: Sequence[float] = (1.0,), histories: bool = False):
         """The batched kernel. ``base`` None: the roads ``r`` with gravity and prescribed
         forces, one :class:`EnsembleResult`. ``base = (mean, slope)``: the linear split of
-        :meth:`integrate_ensemble_scaled`, a list of results, one per scale."""
+        :meth:`integrate_ensemble_scaled`, a list of results, one per scale.
+        ``histories``: the statistics also keep the output deflections of every step."""
         nt, nz, nb, J = self.nt, self.nz, self.nb, self.J
         R_given = r_mean.shape[2]
         # pad to a whole number of ENSEMBLE_BLOCK columns: every realisation then goes
@@ -793,7 +807,7 @@ class CoupledSystem:
             b_mean, b_slope = base
             x0 = self.initial_state(b_mean, b_slope)  # (3, nz): loads and the deterministic road
         correct = self.settings.static_correction and not self.settings.full_dofs
-        stats = [_StreamedStatistics(nout, self.tyres.static_load, R) for _ in scales]
+        stats = [_StreamedStatistics(nout, self.tyres.static_load, R, histories) for _ in scales]
         static_peak = np.full((2, nout), -np.inf)
         P = self.forces.static_load
         P_cols = np.broadcast_to(P[:, None], (P.size, R))
@@ -871,9 +885,11 @@ class CoupledSystem:
 class _StreamedStatistics:
     """Running statistics of one ensemble over the chunks of time steps: peak deflection
     and its time, peak and summed squared acceleration, extreme contact forces and the
-    sums of their deviations from the static tyre loads (arrays ``(nout or J, R)``)."""
+    sums of their deviations from the static tyre loads (arrays ``(nout or J, R)``).
+    ``histories``: also keep the deflections ``w`` of every chunk (opt-in: memory
+    ``nt × nout × R``), joined into ``(nt, nout, R)`` by :meth:`result`."""
 
-    def __init__(self, nout: int, load: np.ndarray, R: int):
+    def __init__(self, nout: int, load: np.ndarray, R: int, histories: bool = False):
         J = load.size
         self.load = load[:, None]
         self.peak = np.full((nout, R), -np.inf)
@@ -885,10 +901,13 @@ class _StreamedStatistics:
         self.force_dev = np.zeros((J, R))
         self.force_sq = np.zeros((J, R))
         self.J = J
+        self.w_chunks: list[np.ndarray] | None = [] if histories else None
 
     def update(self, t: np.ndarray, w: np.ndarray, acc: np.ndarray, force: np.ndarray) -> None:
         """Steps ``t`` (n,): deflections ``w`` and accelerations ``acc`` (n, nout, R), contact
         forces ``force`` (n, J, R)."""
+        if self.w_chunks is not None:
+            self.w_chunks.append(np.array(w))  # a copy: the caller may reuse its buffer
         k = np.argmax(w, axis=0)
         w_max = np.take_along_axis(w, k[None], axis=0)[0]
         better = w_max > self.peak
@@ -906,11 +925,13 @@ class _StreamedStatistics:
     def result(self, system: "CoupledSystem", R: int, static: np.ndarray) -> "EnsembleResult":
         """The :class:`EnsembleResult` of the first ``R`` columns (the rest is padding)."""
         keep = slice(0, R)
+        history = None if self.w_chunks is None else np.concatenate([w[:, :, keep] for w in self.w_chunks],
+                                                                    axis=0)  # without the padding columns
         return EnsembleResult(output_names=[o.name for o in system.outputs], tyre_names=list(system.tyres.names),
                               peak_deflection=self.peak[:, keep], time_of_peak=self.t_peak[:, keep],
                               peak_acceleration=self.peak_acc[:, keep],
                               min_contact_force=self.min_force[:, keep],
-                              peak_static_deflection=static,
+                              peak_static_deflection=static, deflection=history,
                               **system._time_statistics(self.acc_sq[:, keep], self.max_force[:, keep],
                                                         self.force_dev[:, keep], self.force_sq[:, keep]))
 
@@ -933,6 +954,8 @@ class EnsembleResult:
     max_contact_force: np.ndarray | None = None
     contact_force_std: np.ndarray | None = None
     static_contact_force: np.ndarray | None = None
+    # output deflection at every step (nt, nout, R) m: only when asked (histories=True)
+    deflection: np.ndarray | None = None
 
     @property
     def dynamic_load_coefficient(self) -> np.ndarray:
