@@ -36,10 +36,14 @@ def save(fig, stem, formats=("png", "pdf"), dpi: int = 150) -> list:
 
     stem = Path(stem)
     paths = []
-    for fmt in formats:
+    for k, fmt in enumerate(formats):
         path = stem.with_suffix(f".{fmt}")
         save_figure(fig, path, dpi=dpi)
         paths.append(path)
+        if k == 0 and fig.get_layout_engine() is not None:
+            # the first save placed the axes (constrained layout): the other formats keep
+            # that layout instead of computing it again (a large share of a big figure's time)
+            fig.set_layout_engine("none")
     plt.close(fig)
     return paths
 

@@ -51,7 +51,7 @@ def single_threaded_blas():
 
 
 MAX_CONTACT_PASSES = 4  # re-solves of one step when a unilateral tyre lifts off or lands
-ENSEMBLE_CHUNK_BYTES = 1.5e8  # memory for the states of one chunk of an ensemble run
+ENSEMBLE_CHUNK_BYTES = 1e7  # memory for the states of one chunk of an ensemble run (small enough to stay in cache: 1.5e8 measured 10-18 % slower)
 # realisations are integrated in whole blocks of this many columns: OpenBLAS computes a
 # column of a product the same way in every full block of 8 columns (measured on this
 # machine's SkylakeX kernels for the solver's shapes; tests/test_ensemble_scaled.py checks
@@ -822,6 +822,7 @@ class CoupledSystem:
         P_cols = np.broadcast_to(P[:, None], (P.size, R))
         # states of one chunk are kept (for vectorised statistics): bound that memory
         chunk = max(1, min(int(self.settings.chunk), int(ENSEMBLE_CHUNK_BYTES // (8 * 3 * nz * R))))
+        Xbuf = np.empty((min(chunk, nt), 3, nz, R))
         for i0 in range(0, nt, chunk):
             i1 = min(nt, i0 + chunk)
             n = i1 - i0
@@ -839,7 +840,7 @@ class CoupledSystem:
             if not split:
                 g += Kinv @ ch.F0[:, :, None]
             static_peak = np.maximum(static_peak, ch.static.max(axis=0))
-            Xc = np.empty((n, 3, nz, R))
+            Xc = Xbuf[:n]  # one buffer for all chunks: fresh pages of a new one per chunk cost more than the copies
             if split:
                 rf0 = self.road_force(b_mean, b_slope, i0, i1)  # (n, J)
                 Ft0 = ch.F0 - (ch.St @ rf0[:, :, None])[:, :, 0]

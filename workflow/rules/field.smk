@@ -85,7 +85,7 @@ rule field_updating:
     threads: FIELD["updating"]["threads"]
     # scheduling only (no effect on results): the head of the pipeline's longest chain
     # (updating -> the site's simulations -> its figures) starts first on a small machine
-    priority: 30
+    priority: 100  # above any sum of two lower priorities: the ILP scheduler maximises their sum
     wildcard_constraints:
         site=FIELD_SITES.regex("updating"),
     log:
