@@ -10,7 +10,6 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from .analytic import sprung_mass_reference
 from .bridge import BeamBridge
 from .contact import ContactModel
 from .solver import SolverSettings, simulate
@@ -30,6 +29,8 @@ def yang_benchmark(patch_lengths=(0.0, 0.116, 0.232), *, dt: float = 2.5e-4, mod
     ``contact``, ``patch_length``, ``t``, ``x_vehicle``, ``midspan`` (m), ``vehicle``
     (m)), and one summary row per case (peak deflection, its error against the
     independent solution)."""
+    from .analytic import sprung_mass_reference  # scipy.integrate: imported by the benchmark only (0.3 s)
+
     y = YANG
     bridge = BeamBridge([y["L"]], y["E"], y["I"], y["mass_per_length"], elements)
     rows, summary = [], []
