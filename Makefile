@@ -60,7 +60,7 @@ benchmark: setup
 # (several minutes): the "Pipeline" section of docs/performance.md.
 .PHONY: benchmark-pipeline
 benchmark-pipeline: setup
-	$(BIN)/python benchmarks/bench_process.py --pipeline --write-doc
+	$(BIN)/python benchmarks/bench_process.py --pipeline --reproduce --write-doc
 
 clean:
 	rm -rf results/* .snakemake

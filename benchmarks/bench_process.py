@@ -34,6 +34,10 @@ the CPU time of every process of the run, the number of jobs per rule and the su
 durations per rule (from Snakemake's log, 1 s resolution). ``--baseline REV`` runs the
 same for REV first. Takes as long as the pipeline (several minutes per revision).
 
+``--reproduce`` (with ``--pipeline``) also times what a newcomer runs: ``make setup`` and
+``make reproduce`` in a fresh ``git clone`` of REV (``../shared`` linked beside it; a new
+virtual environment, pip's cache as this machine has it), set-up and pipeline + report.
+
 ``--write-doc`` rewrites the ``process-benchmark`` and/or ``pipeline-benchmark`` section
 of ``docs/performance.md`` (whichever was measured; other sections are kept).
 """
@@ -305,7 +309,38 @@ def pipeline_run(rev: str, cores: int) -> dict:
         shutil.rmtree(tmp, ignore_errors=True)
 
 
-def pipeline_section(runs: list[dict], facts: dict) -> str:
+def reproduce_run(rev: str) -> dict:
+    """What a newcomer waits for: ``make reproduce`` in a fresh ``git clone`` of REV (with
+    the data folder ``../shared`` beside it, as the project expects), a new virtual
+    environment included; timed as ``make setup`` (venv and ``pip install``; pip's cache
+    is whatever this machine holds) and then ``make reproduce`` (the pipeline and the
+    report; set-up already done), wall and CPU time of each."""
+    tmp = Path(tempfile.mkdtemp(prefix="bench_reproduce_"))
+    try:
+        work = tmp / "project"
+        subprocess.run(["git", "clone", "-q", str(ROOT), str(work)], check=True)
+        subprocess.run(["git", "checkout", "-q", _git("rev-parse", rev)], cwd=work, check=True)
+        shared = ROOT.parent / "shared"
+        if shared.exists():
+            (tmp / "shared").symlink_to(shared)
+        env = {k: v for k, v in os.environ.items() if k not in ("VIRTUAL_ENV", "PYTHONPATH", "PYTHONHOME")}
+        env["PATH"] = os.pathsep.join(q for q in env.get("PATH", "").split(os.pathsep)
+                                      if not q.startswith(str(Path(sys.executable).parent)))
+        load0 = os.getloadavg()
+        print(f"make reproduce at {rev} in a fresh clone {work} ...", flush=True)
+        setup_wall, setup_cpu, _ = timed_child(["make", "setup"], env, cwd=work)
+        run_wall, run_cpu, _ = timed_child(["make", "reproduce"], env, cwd=work)
+        if not (work / "results" / "report.html").is_file():
+            raise RuntimeError("make reproduce wrote no results/report.html")
+        out = dict(rev=rev, commit=_git("rev-parse", "--short", rev), setup_wall=setup_wall, setup_cpu=setup_cpu,
+                   run_wall=run_wall, run_cpu=run_cpu, load=(load0, os.getloadavg()))
+        print(f"  set-up {setup_wall:.0f} s, pipeline + report {run_wall:.0f} s wall", flush=True)
+        return out
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+
+
+def pipeline_section(runs: list[dict], facts: dict, reproduce: dict | None = None) -> str:
     lines = [
         "## Pipeline: clean run of the default configuration",
         "",
@@ -329,10 +364,23 @@ def pipeline_section(runs: list[dict], facts: dict) -> str:
                      f"{r['cpu'] / r['cores']:.0f} | {sum(r['jobs'].values())} | "
                      f"{r['load'][0][0]:.2f} / {r['load'][1][0]:.2f} |")
     last = runs[-1]
-    lines += ["", f"Target (issue 11): a clean run at most {TARGET_PIPELINE_S:.0f} s on 2 cores: "
-                  f"{last['wall']:.0f} s wall, {last['cpu'] / last['cores']:.0f} s CPU / cores at `{last['rev']}` "
-                  f"(**{'met' if last['wall'] <= TARGET_PIPELINE_S else 'not met'}** on the wall time measured "
-                  "here).", "",
+    if reproduce is None:
+        lines += ["", f"Target (issue 11): `make reproduce` from a clean clone at most {TARGET_PIPELINE_S:.0f} s on 2 "
+                      f"cores; the pipeline alone: {last['wall']:.0f} s wall, {last['cpu'] / last['cores']:.0f} s "
+                      f"CPU / cores at `{last['rev']}` (set-up and report not measured in this run: `--reproduce`)."]
+    else:
+        r = reproduce
+        total = r["setup_wall"] + r["run_wall"]
+        lines += ["", "`make reproduce` from a clean clone (`--reproduce`: a fresh `git clone` with `../shared` beside "
+                      "it, `make setup` = new virtual environment and `pip install` with this machine's pip cache, "
+                      "then `make reproduce` = the pipeline and the report):", "",
+                  "| revision | set-up (s) | pipeline + report (s) | total wall (s) | CPU (s) | load avg before / after |",
+                  "|---|---:|---:|---:|---:|---:|",
+                  f"| `{r['rev']}` (`{r['commit']}`) | {r['setup_wall']:.0f} | {r['run_wall']:.0f} | {total:.0f} | "
+                  f"{r['setup_cpu'] + r['run_cpu']:.0f} | {r['load'][0][0]:.2f} / {r['load'][1][0]:.2f} |",
+                  "", f"Target (issue 11): `make reproduce` from a clean clone at most {TARGET_PIPELINE_S:.0f} s on 2 "
+                      f"cores: {total:.0f} s (**{'met' if total <= TARGET_PIPELINE_S else 'not met'}**)."]
+    lines += ["",
               "Jobs per rule (summed job durations in s):", "",
               "| rule | " + " | ".join(f"`{r['rev']}`" for r in runs) + " |",
               "|---|" + "---:|" * len(runs)]
@@ -341,8 +389,8 @@ def pipeline_section(runs: list[dict], facts: dict) -> str:
         lines.append(f"| {k} | " + " | ".join(
             f"{r['jobs'].get(k, 0)} ({r['seconds'].get(k, 0):.0f} s)" if k in r["jobs"] else "–" for r in runs)
             + " |")
-    lines += ["", "```sh", "python benchmarks/bench_process.py --pipeline --baseline main~1 --write-doc   "
-                  "# this section: the revision before, then HEAD", "```"]
+    lines += ["", "```sh", "python benchmarks/bench_process.py --pipeline --baseline main~1 --reproduce --write-doc   "
+                  "# this section: the revision before, then HEAD, then make reproduce of HEAD", "```"]
     return "\n".join(lines)
 
 
@@ -369,6 +417,8 @@ def main(argv=None) -> int:
     p.add_argument("--pipeline", nargs="?", const="HEAD", metavar="REV",
                    help="time a clean pipeline run of REV (default HEAD) instead of the processes")
     p.add_argument("--cores", type=int, default=2)
+    p.add_argument("--reproduce", action="store_true",
+                   help="with --pipeline: also time `make reproduce` in a fresh clone of REV (set-up included)")
     p.add_argument("--write-doc", action="store_true")
     a = p.parse_args(argv)
     from bridgevib.io import replace_marked_section
@@ -376,7 +426,8 @@ def main(argv=None) -> int:
     facts = machine_facts()
     if a.pipeline:
         runs = ([pipeline_run(a.baseline, a.cores)] if a.baseline else []) + [pipeline_run(a.pipeline, a.cores)]
-        section = pipeline_section(runs, facts)
+        reproduce = reproduce_run(a.pipeline) if a.reproduce else None
+        section = pipeline_section(runs, facts, reproduce)
         name = "pipeline-benchmark"
         ok = True
     else:
