@@ -371,9 +371,11 @@ def pipeline_section(runs: list[dict], facts: dict, reproduce: dict | None = Non
     else:
         r = reproduce
         total = r["setup_wall"] + r["run_wall"]
+        nobyte = ("; `PYTHONDONTWRITEBYTECODE` is set in this machine's environment, so every job compiles the "
+                  "package's own modules again" if os.environ.get("PYTHONDONTWRITEBYTECODE") else "")
         lines += ["", "`make reproduce` from a clean clone (`--reproduce`: a fresh `git clone` with `../shared` beside "
                       "it, `make setup` = new virtual environment and `pip install` with this machine's pip cache, "
-                      "then `make reproduce` = the pipeline and the report):", "",
+                      f"then `make reproduce` = the pipeline and the report{nobyte}):", "",
                   "| revision | set-up (s) | pipeline + report (s) | total wall (s) | CPU (s) | load avg before / after |",
                   "|---|---:|---:|---:|---:|---:|",
                   f"| `{r['rev']}` (`{r['commit']}`) | {r['setup_wall']:.0f} | {r['run_wall']:.0f} | {total:.0f} | "
