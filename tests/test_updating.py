@@ -192,6 +192,21 @@ def test_reduced_basis_accuracy_on_the_grillage():
     assert np.max(np.abs(err)) < 1e-3
 
 
+def test_full_modes_of_a_large_model_are_repeatable_bit_for_bit():
+    """ARPACK (models over 600 DOFs) starts from a fixed vector: the same modes on every
+    call, in any process (its default start vector is random: the GA's reduced model and
+    the Luping updating results then differed between runs in the 13th digit)."""
+    grillage = pytest.importorskip("bridgevib.grillage")
+    folder = Path(__file__).resolve().parents[1] / "data" / "field" / "luping"
+    if not (folder / "bridge.yaml").is_file():
+        pytest.skip("Luping grillage data not present")
+    pm = grillage.load_luping(folder, spans=2).parametric()
+    assert pm.stiffness_fixed.shape[0] > 600  # the ARPACK branch
+    x = np.array([1.1, 0.9, 1.0, 1.05, 0.8])
+    a, b = full_modes(pm, x, 8), full_modes(pm, x, 8)
+    assert np.array_equal(a.omega, b.omega) and np.array_equal(a.shapes, b.shapes)
+
+
 # ------------------------------------------------------------------ objective
 def test_objective_invariant_to_scaling_stiffness_and_mass_together(problem5):
     obj = problem5.objective

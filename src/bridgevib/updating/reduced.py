@@ -46,9 +46,12 @@ def full_modes(model: ParametricModel, x: np.ndarray, n: int) -> Modes:
     if nd <= 600:
         lam, phi = scipy.linalg.eigh(K.toarray(), M.toarray(), subset_by_index=[0, n - 1])
     else:
-        # σ < 0 keeps K − σM positive definite even if K is (nearly) singular
+        # σ < 0 keeps K − σM positive definite even if K is (nearly) singular; a fixed
+        # start vector (ARPACK's default is random: without it two runs differed in the
+        # 13th digit, and the GA's reduced model with them)
         sigma = -1.0
-        lam, phi = spla.eigsh(K.tocsc(), k=n, M=M.tocsc(), sigma=sigma, which="LM")
+        v0 = np.random.default_rng(20240611).standard_normal(nd)
+        lam, phi = spla.eigsh(K.tocsc(), k=n, M=M.tocsc(), sigma=sigma, which="LM", v0=v0)
         order = np.argsort(lam)
         lam, phi = lam[order], phi[:, order]
         norms = np.sqrt(np.einsum("ij,ij->j", phi, M @ phi))
