@@ -375,3 +375,21 @@ def test_unilateral_ensemble_cases_run_one_road_at_a_time():
     assert np.all(bonded["vehicle_A.tyre.min_contact_force"].to_numpy()[lifted] < 0)
     np.testing.assert_allclose(frame["midspan.peak_deflection"][~lifted], bonded["midspan.peak_deflection"][~lifted],
                                rtol=1e-10)
+
+
+def test_fig_e1_parts_split_the_tables_into_one_figure_per_vehicle():
+    """Fig. E1 is drawn per part (the Yang beam; each Luping vehicle): every table row
+    belongs to exactly one part, and the parts of the specs are those of the rows."""
+    import pandas as pd
+
+    from bridgevib.ensemble import figure_part, figure_parts, select_figure_part
+
+    specs = {"a": {"family": "yang", "reading": "A"}, "b": {"family": "yang", "reading": "B"},
+             "c": {"family": "luping", "vehicle": "truck_7dof"}, "d": {"family": "luping", "vehicle": "jtg_550kn"},
+             "e": {"family": "luping"}}
+    assert figure_parts(specs) == ["yang", "luping_truck_7dof", "luping_jtg_550kn"]
+    frame = pd.DataFrame({"family": ["yang", "yang", "luping", "luping", "luping"],
+                          "vehicle": ["yang_A", "yang_B", "truck_7dof", "jtg_550kn", None], "x": range(5)})
+    picked = [select_figure_part(frame, p)["x"].tolist() for p in figure_parts(specs)]
+    assert picked == [[0, 1], [2, 4], [3]]
+    assert figure_part("luping", "hs20_44") == "luping_hs20_44"

@@ -950,6 +950,26 @@ def _paper_vehicle(spec: dict) -> str:
     return f"yang_{spec['reading']}" if spec.get("reading") else "truck_7dof"
 
 
+def figure_part(family: str, vehicle: str | None = None) -> str:
+    """The Fig. E1 figure a case or table row belongs to: ``yang`` (both readings), else
+    ``<family>_<vehicle>`` (one figure per Luping vehicle: its rows are its speeds)."""
+    if family == "yang":
+        return "yang"
+    return f"{family}_{vehicle or 'truck_7dof'}"
+
+
+def figure_parts(specs: dict) -> list[str]:
+    """The Fig. E1 figures of the configured cases (``{name: spec}``), in config order."""
+    return list(dict.fromkeys(figure_part(s["family"], s.get("vehicle")) for s in specs.values()))
+
+
+def select_figure_part(frame: pd.DataFrame, part: str) -> pd.DataFrame:
+    """The rows of an ensemble table (columns ``family``, ``vehicle``) that belong to ``part``."""
+    vehicles = frame["vehicle"].fillna("").astype(str) if "vehicle" in frame else pd.Series("", index=frame.index)
+    keep = [figure_part(f, v) == part for f, v in zip(frame["family"], vehicles)]
+    return frame[np.asarray(keep, dtype=bool)]
+
+
 def code_table(realisations: dict[str, pd.DataFrame], specs: dict, infos: dict[str, dict], *,
                seed: int = 0) -> pd.DataFrame:
     """Per case: the simulated impact factor ``DAF − 1`` (mean, 95 % percentile, bootstrap

@@ -10,7 +10,7 @@
 import re
 import sys
 
-from bridgevib.ensemble import ensemble_cases, ensemble_chunks, ensemble_seeds, tyre_sweep_members
+from bridgevib.ensemble import ensemble_cases, ensemble_chunks, ensemble_seeds, figure_parts, tyre_sweep_members
 
 sys.path.insert(0, str(Path(workflow.current_basedir).parent / "scripts"))
 from ensemble_common import ensemble_batches  # noqa: E402
@@ -35,8 +35,11 @@ ENS_BATCH_RE = "|".join(map(re.escape, ENS_BATCHES)) if ENS_BATCHES else "no_ens
 # the folder of one chunk of one batch: <case>.csv for every case of the batch
 ens_chunk_dir = lambda batch, first, last: f"results/ensembles/chunks/{batch}/{first}_{last}"
 ENS_CHUNK_DIRS = {n: [ens_chunk_dir(ENS_BATCH_OF[n], a, b) for a, b in ENS_CHUNKS] for n in ENS_NAMES}
+# Fig. E1: one figure per part (the Yang beam; each Luping vehicle, its speeds as rows)
+ENS_FIGE1_PARTS = figure_parts({n: ENS_CASES[n] for n in ENS_CONTACT_NAMES})
 # rule all's targets (none when every family is switched off)
-ENSEMBLE_TARGETS = ((["results/figures/figE1_exceedance.png", "results/figures/figE2_histograms.png",
+ENSEMBLE_TARGETS = (([f"results/figures/figE1_exceedance_{p}.png" for p in ENS_FIGE1_PARTS]
+                     + ["results/figures/figE2_histograms.png",
                       "results/ensembles/paired_differences.md", "results/ensembles/code_comparison.md"]
                      if ENS_CONTACT_NAMES else [])
                     + (["results/figures/figE3_tyre_sweeps.png", "results/ensembles/tyre_sweeps/summary.md"]
@@ -129,19 +132,22 @@ rule ensemble_compare:
 
 
 rule ensemble_figE1:
-    """Exceedance curves of the DAF and the peak deflection, point vs patch."""
+    """Exceedance curves of the DAF and the peak deflection, point vs patch: one figure per
+    part (``yang``; ``luping_<vehicle>``)."""
     input:
         "src/bridgevib/plotting.py",
         exceedance=rules.ensemble_compare.output.exceedance,
         codes=rules.ensemble_compare.output.codes,
     output:
-        png=report("results/figures/figE1_exceedance.png", caption="../report/ensemble_figE1.rst",
-                   category="Roughness ensembles"),
-        pdf="results/figures/figE1_exceedance.pdf",
+        png=report("results/figures/figE1_exceedance_{part}.png", caption="../report/ensemble_figE1.rst",
+                   category="Roughness ensembles", subcategory="Fig. E1: exceedance"),
+        pdf="results/figures/figE1_exceedance_{part}.pdf",
+    wildcard_constraints:
+        part="|".join(ENS_FIGE1_PARTS) if ENS_FIGE1_PARTS else "no_figE1_part",
     params:
         figure="figE1",
     log:
-        "results/logs/ensembles/figE1.log",
+        "results/logs/ensembles/figE1_{part}.log",
     conda:
         "../envs/bridgevib.yaml"
     script:
