@@ -4,8 +4,8 @@
 
 200 realisations of the HS20-44 preset (leaf springs with interleaf friction) over the Luping
 grillage, as the pipeline's code-comparison ensembles run it (``config/config.yaml``:
-``ensembles.luping``, the AASHTO critical single lane, patch contact, 30 modes, dt 2 ms, the
-dataset's road spectrum), integrated by ``CoupledSystem.integrate_ensemble``:
+``ensembles.luping``, the AASHTO critical single lane, patch contact, 30 modes, the preset's
+time step there (4 ms), the dataset's road spectrum), integrated by ``CoupledSystem.integrate_ensemble``:
 
 * **bonded, linear** — the preset's linear counterpart (its leaf springs' envelopes and
   dampers, no friction) with bonded tyres: the batched kernel of a linear system;
@@ -113,7 +113,7 @@ def run(realisations: int, speed: float, repeat: int) -> dict:
         print(f"{label}: x{k} amplitude, {min(cpu):.2f} s CPU (runs {', '.join(f'{c:.2f}' for c in cpu)}), "
               f"{'lift-off' if res.lift_off_steps is not None else 'tension'} in {share:.1%}, {res.path}")
     return {"rows": rows, "yardstick": stick, "yardstick_after": yardstick(), "realisations": realisations,
-            "speed": speed, "steps": system0.nt, "repeat": repeat}
+            "speed": speed, "steps": system0.nt, "dt": case0.settings.dt, "repeat": repeat}
 
 
 def render(r: dict) -> str:
@@ -125,7 +125,7 @@ def render(r: dict) -> str:
              f"Python {platform.python_version()}; CPU time of this process, the best of {r['repeat']} runs.", "",
              f"{r['realisations']} realisations of the HS20-44 preset (leaf springs with friction) over the Luping "
              f"grillage at {r['speed']:g} km/h, as the pipeline's code-comparison ensembles run it (AASHTO critical "
-             f"lane, patch contact, 30 modes, dt 2 ms, {r['steps']} steps); roads of the dataset's spectrum, "
+             f"lane, patch contact, 30 modes, dt {r['dt'] * 1e3:g} ms, {r['steps']} steps); roads of the dataset's spectrum, "
              "amplitudes scaled from its \"average\" class. Yardstick: the engine benchmark's case (b) took "
              f"{r['yardstick']:.2f} s CPU before and {r['yardstick_after']:.2f} s after, in the same process.", "",
              "| run | road amplitude | tyres | realisations off the road | CPU (s) | × bonded | × yardstick |",
