@@ -7,7 +7,8 @@ class (default 40 km/h, poor), the same roads (seeds 0 .. N-1), lift-off and lea
 friction on as in the default configuration. Prints a markdown table: the vehicles' centre
 lines, the static peak of girder 3's span-4 mid-span deflection, the impact factor's mean
 with its 95 % bootstrap CI, its 95 % percentile, the share of realisations exceeding the
-code's value, the share in which a tyre left the road, and the CPU time of each case.
+code's value, the share in which a tyre left the road, and the CPU time of each case (after
+a warm-up run that compiles the nonlinear kernel).
 
 Run from the repository root::
 
@@ -48,6 +49,8 @@ def main(argv=None) -> int:
             lp["vehicles"] = [{**v, "lanes": lanes} for v in lp["vehicles"] if v["vehicle"] == veh]
             cases = ensemble_cases(ens, cfg["paper"])
             (name, entry), = cases.items()
+            if not rows:  # warm-up: the nonlinear kernel's compilation is not timed
+                run_batch({name: entry["case"]}, seeds[:2])
             t = time.process_time()
             frame = run_batch({name: entry["case"]}, seeds)[name]
             cpu = time.process_time() - t

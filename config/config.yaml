@@ -82,7 +82,7 @@ ensembles:
     patch_length: 0.116     # m (width: paper.yang.patch_width)
     roughness: [good, average, poor]   # paper classification (paper.roughness.standard)
     tyre_sweeps: true       # Figs. 6-7 as ensembles (factors and patch: paper.tyre_sweep)
-    unilateral: false       # true: tyres may lift off (not the paper's bonded tyre; one road at a time)
+    unilateral: false       # true: tyres may lift off (not the paper's bonded tyre; batched, each realisation followed off and back)
     cases_per_job: null     # cases per ensemble_chunk job (null = all 36 Yang cases in one job per chunk)
   luping:                   # Luping grillage (nominal parameters): the paper's truck and each code's own vehicle
     enabled: true           # ~12 s per 100 realisations at 20 km/h (dt 0.001, 30 modes), less when faster
@@ -96,7 +96,7 @@ ensembles:
       # dt 4 ms for the presets (leaf-spring friction: every realisation nonlinear, ~3x the cost per step of
       # the truck's shared levels): against 1 ms the impact factor moved by at most 3.7e-3 and its mean by at
       # most 6e-4, the lift-off shares not at all (12 cases x 24 realisations, docs/ensembles.md)
-      # lanes: critical = the code's governing multi-lane case (3 vehicles abreast here; ~2.6x / 2.9x the CPU)
+      # lanes: critical = the code's governing multi-lane case (3 vehicles abreast here; ~3.5x the CPU)
     carriageway_width: null   # m; null = bridge.yaml nonstructural.surfacing.width (11.5 m)
     jtg_d60_traffic: one_way  # JTG D60 Table 4.3.1-4 column (assumed: one carriageway of a divided highway)
     roughness: [good, average, poor]
@@ -140,10 +140,10 @@ patch_map:
     - {vehicle: [sprung_mass, truck_7dof, hs20_44, jtg_550kn], bridge: [yang]}
     - {vehicle: [hs20_44, jtg_550kn], n2: [2.83, 30]}            # the multi-axle presets' tyres
     - {vehicle: [hs20_44, jtg_550kn], bump_length: [0.1, 1.0]}   # against the road's shortest wave;
-    - {vehicle: [hs20_44, jtg_550kn], class: [A, B]}             # their bonded tyres go into tension
-    - {vehicle: [hs20_44, jtg_550kn], bump_height: [0.005]}      # on class C at 60 km/h and over 20 mm
-    - {vehicle: [hs20_44, jtg_550kn], step_height: [0.005, 0.015]}   # planks: smoother roads and
-    - {vehicle: [hs20_44, jtg_550kn], gap_width: [0.05]}         # smaller features keep them on the road
+    - {vehicle: [hs20_44, jtg_550kn], class: [A, B]}             # smoother roads and smaller features
+    - {vehicle: [hs20_44, jtg_550kn], bump_height: [0.005]}      # (chosen when the former presets'
+    - {vehicle: [hs20_44, jtg_550kn], step_height: [0.005, 0.015]}   # bonded tyres went into tension
+    - {vehicle: [hs20_44, jtg_550kn], gap_width: [0.05]}         # on class C; every tyre now unilateral)
   luping:                   # Luping grillage (expensive: a few cells; the 7-DOF truck unless vehicle is given)
     - {class: C, n2: 10, speed_kmh: 60}
     - {class: E, n2: 10, speed_kmh: 60}

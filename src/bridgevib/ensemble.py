@@ -547,7 +547,7 @@ def yang_case_dict(reading: str, contact: str, roughness: str, paper_cfg, *, pat
     section, like the paper figures. The tyre unit of the reading is scaled by
     ``stiffness_factor`` / ``damping_factor`` (Figs. 6–7, as
     :func:`bridgevib.experiments.yang_vehicle`). ``unilateral``: the tyre may leave the
-    road (the ensemble then runs one road at a time). The seed is set per realisation."""
+    road (the batched kernel follows each realisation off the road and back). The seed is set per realisation."""
     from .experiments import YANG
 
     y, r = paper_cfg["yang"], paper_cfg["roughness"]

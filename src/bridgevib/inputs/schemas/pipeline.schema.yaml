@@ -182,7 +182,7 @@ properties:
             uniqueItems: true
             default: [good, average, poor]
           tyre_sweeps: {type: boolean, default: true, description: "Figs. 6-7 ensembles: the factors and patch of paper.tyre_sweep"}
-          unilateral: {type: boolean, default: false, description: "tyres may leave the road (not the paper's model); runs one road at a time"}
+          unilateral: {type: boolean, default: false, description: "tyres may leave the road (not the paper's model); the batched kernel follows each realisation off the road and back"}
           cases_per_job: {type: [integer, "null"], minimum: 1, default: null, description: "Yang cases (with the tyre sweeps) per ensemble_chunk job (-); null = all in one job"}
       luping:
         description: "Luping grillage ensembles (nominal parameters): the paper's 7-DOF truck on the centre line and each design code's own vehicle in the code's lane placement (docs/ensembles.md)"
