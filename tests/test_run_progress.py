@@ -14,7 +14,7 @@ def test_simulate_reports_the_steps_done_in_order_up_to_all():
     seen = []
     beam = BeamBridge([20.0], E=3.5e10, I=0.5, mass_per_length=8000.0, elements_per_span=6)
     res = simulate(beam, [quarter_car(4000, 400, 2e5, 8000, 1.6e6, 300, speed=20.0)], ContactModel(),
-                   settings=SolverSettings(dt=0.002, modes=4, chunk=64), progress=lambda d, n: seen.append((d, n)))
+                   settings=SolverSettings(dt=0.001, modes=4, chunk=64), progress=lambda d, n: seen.append((d, n)))
     done = [d for d, _ in seen]
     assert {n for _, n in seen} == {res.t.size} and done[-1] == res.t.size
     assert done == sorted(done) and len(done) == -(-res.t.size // 64)  # one call per chunk of 64 steps

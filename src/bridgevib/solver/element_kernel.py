@@ -67,6 +67,17 @@ def _lu_solve(A, b, n):
 
 
 @njit(cache=True)
+def _predicted_deflections(Z, A_GG, force_old, delta, r, J, nF):
+    """The springs' deflections of realisation ``r`` with last step's friction forces held:
+    ``δ = Z_G − A_GG φ_old`` (the start of both friction iterations)."""
+    for e in range(nF):
+        acc = Z[2 * J + e, r]
+        for g in range(nF):
+            acc -= A_GG[e, g] * force_old[g, r]
+        delta[e, r] = acc
+
+
+@njit(cache=True)
 def solve_elements(m, Z, A_SS_chunk, A_SG_chunk, A_GS_chunk, A_GG_chunk, B_SS_chunk, B_SG_chunk, in_contact, uni,
                    force_old, delta_old, friction, decay, tol, max_iter, max_passes, x, phi, delta, counts):
     """Step ``m`` of a chunk: the element systems of all R realisations (columns).
@@ -143,11 +154,7 @@ def solve_elements(m, Z, A_SS_chunk, A_SG_chunk, A_GS_chunk, A_GG_chunk, B_SS_ch
                 for a in range(n_off):
                     x[off[a], r] = res[a]
             elif nF > 0 and n_off == 0 and jacobi:  # friction alone, weakly coupled: Jacobi-Newton
-                for e in range(nF):
-                    acc = Z[2 * J + e, r]
-                    for g in range(nF):
-                        acc -= A_GG[e, g] * force_old[g, r]
-                    delta[e, r] = acc
+                _predicted_deflections(Z, A_GG, force_old, delta, r, J, nF)
                 converged = False
                 for _ in range(max_iter):
                     counts[2] += 1
@@ -182,11 +189,7 @@ def solve_elements(m, Z, A_SS_chunk, A_SG_chunk, A_GS_chunk, A_GG_chunk, B_SS_ch
                 for e in range(nF):
                     phi[e, r], dphi[e] = _law(force_old[e, r], delta[e, r] - delta_old[e, r], friction[e], decay[e])
             elif nF > 0:  # friction and lifted tyres: Newton's method with the dense Jacobian
-                for e in range(nF):
-                    acc = Z[2 * J + e, r]
-                    for g in range(nF):
-                        acc -= A_GG[e, g] * force_old[g, r]
-                    delta[e, r] = acc
+                _predicted_deflections(Z, A_GG, force_old, delta, r, J, nF)
                 converged = False
                 for _ in range(max_iter):
                     counts[2] += 1
