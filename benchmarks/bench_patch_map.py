@@ -7,7 +7,9 @@ against the 15-minute budget.
 The rule's own timing (results/patch_map/timing.csv: each cell's compute time) is read
 from the run and summarised beside the wall time. With --write-doc the numbers are
 written to docs/performance.md between the patch-map-benchmark markers. The machine may
-be shared: the load average before and after the run is printed with the numbers.
+be shared: the load average before and after the run is printed with the numbers, and a
+yardstick is measured before and after it in this process (the engine benchmark's case (b),
+CPU seconds: :func:`bench_vehicle_card.yardstick`), so the times compare across machines.
 """
 from __future__ import annotations
 
@@ -22,8 +24,12 @@ from pathlib import Path
 
 import pandas as pd
 
-from bridgevib.io import replace_marked_section
-from bridgevib.regression import copy_project
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+from bench_vehicle_card import yardstick  # noqa: E402
+
+from bridgevib.io import replace_marked_section  # noqa: E402
+from bridgevib.regression import copy_project  # noqa: E402
 
 PROJECT = Path(__file__).resolve().parents[1]
 BUDGET_SECONDS = 15 * 60
@@ -34,6 +40,7 @@ def main(argv=None) -> int:
     ap.add_argument("--cores", type=int, default=2)
     ap.add_argument("--write-doc", action="store_true")
     args = ap.parse_args(argv)
+    stick0 = yardstick()
     with tempfile.TemporaryDirectory(prefix="bridgevib-patch-map-") as tmp:
         work = copy_project(PROJECT, Path(tmp) / "project")
         load0 = os.getloadavg()
@@ -49,6 +56,7 @@ def main(argv=None) -> int:
             return 1
         timing = pd.read_csv(work / "results/patch_map/timing.csv")
         rows = len(pd.read_csv(work / "results/patch_map/map.csv"))
+    stick1 = yardstick()
     by_bridge = timing.groupby("bridge")["seconds"].agg(["count", "sum"])
     vehicle = timing["cell"].str.split("__").str[0]
     by_vehicle = timing.groupby(vehicle)["seconds"].agg(["count", "sum"])
@@ -68,6 +76,7 @@ def main(argv=None) -> int:
         *[f"| … of which vehicle {v} ({int(r['count'])} cells) | {r['sum']:.0f} s | |"
           for v, r in by_vehicle.iterrows()],
         f"| slowest cell | {timing['seconds'].max():.0f} s ({timing.loc[timing['seconds'].idxmax(), 'cell']}) | |",
+        f"| yardstick: the engine benchmark's case (b), CPU before / after the run | {stick0:.2f} s / {stick1:.2f} s | |",
         "",
         f"Within budget: {'yes' if wall <= BUDGET_SECONDS else 'NO'}.",
         "",

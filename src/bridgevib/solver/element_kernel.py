@@ -78,6 +78,14 @@ def _predicted_deflections(Z, A_GG, force_old, delta, r, J, nF):
 
 
 @njit(cache=True)
+def _friction_forces(force_old, delta, delta_old, friction, decay, phi, dphi, r, nF):
+    """The springs' friction forces ``φ`` and their slopes at the deflections found (the end of
+    both friction iterations)."""
+    for e in range(nF):
+        phi[e, r], dphi[e] = _law(force_old[e, r], delta[e, r] - delta_old[e, r], friction[e], decay[e])
+
+
+@njit(cache=True)
 def solve_elements(m, Z, A_SS_chunk, A_SG_chunk, A_GS_chunk, A_GG_chunk, B_SS_chunk, B_SG_chunk, in_contact, uni,
                    force_old, delta_old, friction, decay, tol, max_iter, max_passes, x, phi, delta, counts):
     """Step ``m`` of a chunk: the element systems of all R realisations (columns).
@@ -186,8 +194,7 @@ def solve_elements(m, Z, A_SS_chunk, A_SG_chunk, A_GS_chunk, A_GG_chunk, B_SS_ch
                         break
                 if not converged:
                     counts[1] += 1
-                for e in range(nF):
-                    phi[e, r], dphi[e] = _law(force_old[e, r], delta[e, r] - delta_old[e, r], friction[e], decay[e])
+                _friction_forces(force_old, delta, delta_old, friction, decay, phi, dphi, r, nF)
             elif nF > 0:  # friction and lifted tyres: Newton's method with the dense Jacobian
                 _predicted_deflections(Z, A_GG, force_old, delta, r, J, nF)
                 converged = False
@@ -244,8 +251,7 @@ def solve_elements(m, Z, A_SS_chunk, A_SG_chunk, A_GS_chunk, A_GG_chunk, B_SS_ch
                         break
                 if not converged:
                     counts[1] += 1
-                for e in range(nF):
-                    phi[e, r], dphi[e] = _law(force_old[e, r], delta[e, r] - delta_old[e, r], friction[e], decay[e])
+                _friction_forces(force_old, delta, delta_old, friction, decay, phi, dphi, r, nF)
             if not any_uni:
                 break
             # the reference's contact check, from the reduced unknowns
