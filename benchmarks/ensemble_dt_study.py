@@ -21,7 +21,7 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from bridgevib.ensemble import ensemble_cases, run_batch
+from bridgevib.ensemble import ensemble_cases, lift_off_share, run_batch
 
 ROOT = Path(__file__).resolve().parents[1]
 STEPS = (0.001, 0.002, 0.004)
@@ -61,8 +61,7 @@ def main(argv=None) -> int:
                 frames = {dt: runs[(dt, name)] for dt in STEPS}
                 col = next(c for c in frames[STEPS[0]].columns if c.endswith("dynamic_amplification"))
                 impact = {dt: f[col].to_numpy() - 1.0 for dt, f in frames.items()}
-                lifted = {dt: (f[[c for c in f.columns if c.endswith("lift_off_steps")]].to_numpy().sum(axis=1)
-                               > 0).mean() for dt, f in frames.items()}
+                lifted = {dt: lift_off_share(f)[0] for dt, f in frames.items()}
                 d2, d4 = impact[0.002] - impact[0.001], impact[0.004] - impact[0.001]
                 print(f"| {label}, {speed} km/h, {road} | {impact[0.001].mean():.4f} | "
                       f"{np.abs(d2).max():.1e}, {d2.mean():+.1e} | {np.abs(d4).max():.1e}, {d4.mean():+.1e} | "

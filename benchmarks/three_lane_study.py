@@ -21,14 +21,14 @@ import copy
 import time
 from pathlib import Path
 
-import numpy as np
 import yaml
 
 from bridgevib.case import case_from_dict
-from bridgevib.ensemble import case_info, describe, ensemble_cases, exceedance, run_batch
+from bridgevib.ensemble import case_info, code_table, ensemble_cases, run_batch
 
 ROOT = Path(__file__).resolve().parents[1]
-VEHICLES = {"hs20_44": ("HS20-44", "aashto_impact", "33 %"), "jtg_550kn": ("JTG 550 kN", "jtg_d60_impact", "μ")}
+#: vehicle: its label, the code_table column of its code's value, the value's name
+VEHICLES = {"hs20_44": ("HS20-44", "aashto", "33 %"), "jtg_550kn": ("JTG 550 kN", "jtg_d60", "μ")}
 
 
 def main(argv=None) -> int:
@@ -55,20 +55,15 @@ def main(argv=None) -> int:
             frame = run_batch({name: entry["case"]}, seeds)[name]
             cpu = time.process_time() - t
             case = case_from_dict(entry["case"])
-            code = case_info(case)[code_key]
-            col = next(c for c in frame.columns if c.endswith("dynamic_amplification"))
-            out = col[: -len(".dynamic_amplification")]
-            static = float(np.median(frame[f"{out}.peak_deflection"] / frame[col]))
-            impact = frame[col].to_numpy() - 1.0
-            lifted = (frame[[c for c in frame.columns if c.endswith("lift_off_steps")]].to_numpy().sum(axis=1)
-                      > 0).mean()
-            d = describe(impact)
+            spec = {k: v for k, v in entry.items() if k != "case"}
+            row = code_table({name: frame}, {name: spec}, {name: case_info(case)}).iloc[0]
+            code = float(row[code_key])
+            p_exceed = float(row["p_exceed_" + code_key])
             ys = ", ".join(f"{v.lane_offset:+.3f}" if abs(v.lane_offset) > 0 else "0" for v in case.vehicles)
             n = len(case.vehicles)
-            rows.append(f"| {n} × {label} | {ys} | {abs(static) * 1e3:.3f} | {d['mean']:.3f} "
-                        f"[{d['mean_ci'][0]:.3f}, {d['mean_ci'][1]:.3f}] | {d['p95']:.3f} | "
-                        f"{float(exceedance(impact, [code])[0]):.3f} ({code_label} = {code:.3g}) | "
-                        f"{lifted:.3f} | {cpu:.1f} |")
+            rows.append(f"| {n} × {label} | {ys} | {abs(row['static_peak_m']) * 1e3:.3f} | {row['impact_mean']:.3f} "
+                        f"[{row['impact_mean_lo']:.3f}, {row['impact_mean_hi']:.3f}] | {row['impact_p95']:.3f} | "
+                        f"{p_exceed:.3f} ({code_label} = {code:.3g}) | {row['share_lift_off']:.3f} | {cpu:.1f} |")
             print(f"{name} lanes={lanes}: {cpu:.1f} s CPU", flush=True)
     print(f"\n{len(seeds)} realisations per case (seeds 0-{len(seeds) - 1}), {a.speed:g} km/h, {a.road} road; "
           "impact factor = DAF - 1\n")

@@ -1009,6 +1009,18 @@ def select_figure_part(frame: pd.DataFrame, part: str) -> pd.DataFrame:
     return frame[np.asarray(keep, dtype=bool)]
 
 
+def lift_off_share(frame: pd.DataFrame) -> tuple[float, bool]:
+    """The share of an ensemble table's realisations (:func:`run_ensemble` columns) in which
+    some tyre left the road, and whether the model followed it (``<tyre>.lift_off_steps``
+    present: unilateral tyres); for bonded tyres the share in which some tyre's force went
+    below zero (where a real tyre would have lifted off), with False."""
+    off_cols = [c for c in frame.columns if c.endswith(".lift_off_steps")]
+    if off_cols:
+        return float(np.mean((frame[off_cols].to_numpy() > 0).any(axis=1))), True
+    tyre_cols = [c for c in frame.columns if c.endswith(".min_contact_force")]
+    return (float(np.mean((frame[tyre_cols].to_numpy() < 0).any(axis=1))) if tyre_cols else 0.0), False
+
+
 def code_table(realisations: dict[str, pd.DataFrame], specs: dict, infos: dict[str, dict], *,
                seed: int = 0) -> pd.DataFrame:
     """Per case: the simulated impact factor ``DAF − 1`` (mean, 95 % percentile, bootstrap
@@ -1026,13 +1038,7 @@ def code_table(realisations: dict[str, pd.DataFrame], specs: dict, infos: dict[s
     rows = []
     for name, spec in specs.items():
         frame, info = realisations[name], infos[name]
-        off_cols = [c for c in frame.columns if c.endswith(".lift_off_steps")]
-        tyre_cols = [c for c in frame.columns if c.endswith(".min_contact_force")]
-        if off_cols:
-            lift_off, modelled = float(np.mean((frame[off_cols].to_numpy() > 0).any(axis=1))), True
-        else:
-            lift_off = float(np.mean((frame[tyre_cols].to_numpy() < 0).any(axis=1))) if tyre_cols else 0.0
-            modelled = False
+        lift_off, modelled = lift_off_share(frame)
         im = frame[f"{spec['output']}.dynamic_amplification"].to_numpy() - 1.0
         d = describe(im, seed=seed)
         jtg, aashto = info["jtg_d60_impact"], info["aashto_impact"]
